@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.18)
+project(sph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Every dependency comes from Debian's packages (scripts/setup installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(Catch2 2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
+
+add_compile_options(-Wall -Wextra)
+
+# The engine and shell as a library: everything under src/ but main.cpp.
+file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(sph_engine STATIC ${SPH_ENGINE_SOURCES})
+target_include_directories(sph_engine PUBLIC src)
+target_link_libraries(sph_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
+                                        PkgConfig::READLINE ${VTK_LIBRARIES})
+
+# The commands: words -> typed parameters -> engine state; one registry lists them all.
+file(GLOB SPH_COMMAND_SOURCES CONFIGURE_DEPENDS commands/*.cpp)
+add_library(sph_commands STATIC ${SPH_COMMAND_SOURCES})
+target_include_directories(sph_commands PUBLIC .)
+target_link_libraries(sph_commands PUBLIC sph_engine)
+
+add_executable(sph src/app/main.cpp)
+target_link_libraries(sph PRIVATE sph_commands)
+set_target_properties(sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Tests: one Catch2 binary; ctest sees every test case.
+enable_testing()
+file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(sph_tests ${SPH_TEST_SOURCES})
+target_link_libraries(sph_tests PRIVATE sph_commands Catch2::Catch2)
+target_include_directories(sph_tests PRIVATE tests)
+target_compile_definitions(sph_tests PRIVATE SPH_BINARY="$<TARGET_FILE:sph>"
+                                             SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(sph_tests sph)
+include(Catch)
+catch_discover_tests(sph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,97 @@
+// info [system|particles|fixes|pairs|variables ...]
+#include <fmt/format.h>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+std::string kernelName(KernelKind k) {
+  return k == KernelKind::Wendland ? "wendland" : "cubicspline";
+}
+
+std::string pairText(const System& s) {
+  if (!s.pair) return "pair style: none\n";
+  const PairSphParams& p = *s.pair;
+  std::string out = fmt::format("pair style: sph, kernel {}, h = {} m (support {} m)\n",
+                                kernelName(p.kernel), p.h, 2 * p.h);
+  if (p.artVisc) {
+    out += fmt::format("  artVisc: alpha = {}, beta = {}, c_ab = {} m/s, eta^2 = {} m^2\n",
+                       p.artVisc->alpha, p.artVisc->beta, p.artVisc->soundSpeed, p.artVisc->eta2);
+  }
+  if (p.tensCorr) {
+    out += fmt::format("  tensCorr: epsilon = {}, delta_p = {}\n", p.tensCorr->epsilon,
+                       p.tensCorr->deltaP ? fmt::format("{} m", *p.tensCorr->deltaP)
+                                          : std::string("lattice spacing"));
+  }
+  if (p.laminarVisc) out += fmt::format("  laminarVisc: nu = {} m^2/s\n", p.laminarVisc->nu);
+  return out;
+}
+
+std::string variablesText(const Session& session) {
+  const auto& all = session.variables().all();
+  if (all.empty()) return "variables: none\n";
+  std::string out = "variables:\n";
+  for (const auto& [name, v] : all) {
+    out += fmt::format("  {} {}\n", name, v.definition);
+  }
+  return out;
+}
+
+void run(Session& session, const Args& args) {
+  std::vector<size_t> topics;
+  const std::vector<std::string_view> names{"system", "particles", "fixes", "pairs", "variables"};
+  for (size_t i = 1; i < args.size(); ++i) {
+    topics.push_back(args.choice(i, names, "system, particles, fixes, pairs or variables"));
+  }
+  if (topics.empty()) topics = {0, 1, 2, 3, 4};
+  const System& s = session.system();
+  std::string out;
+  for (size_t topic : topics) {
+    switch (topic) {
+      case 0:
+        out += fmt::format("system: units {}, dimension {}, step {}, time {} s, timestep {} s\n",
+                           s.units, s.dimension, s.step, s.time, s.dt);
+        break;
+      case 1: {
+        out += fmt::format("particles: {} owned, {} ghost\n", s.particles.owned(),
+                           s.particles.size() - s.particles.owned());
+        std::string groups;
+        for (const auto& g : s.groups.names()) groups += " " + g;
+        out += "groups:" + groups + "\n";
+        break;
+      }
+      case 2:
+        out += "fixes: none\n";
+        break;
+      case 3:
+        out += pairText(s);
+        break;
+      case 4:
+        out += variablesText(session);
+        break;
+    }
+  }
+  out.pop_back();
+  session.log().message(out);
+}
+}  // namespace
+
+Entry infoEntry() {
+  return {EntryKind::Command,
+          "info",
+          "show what is configured now",
+          "info [system|particles|fixes|pairs|variables ...]",
+          R"help(Prints the current state: the system (units, dimension, step, time, timestep), the
+particles and groups, the fixes, the pair style with all its parameters, and the variables.
+Without a topic it prints them all.
+
+Examples:
+  info
+  info pairs variables)help",
+          run};
+}
+
+}  // namespace sph::commands

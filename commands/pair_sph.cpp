@@ -1,0 +1,109 @@
+// pair_style sph KERNEL H [artVisc ALPHA BETA CAB ETA2] [tensCorr EPSILON [DELTAP]]
+//                [laminarVisc NU]
+#include <fmt/format.h>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "core/parse_number.h"
+#include "shell/args.h"
+#include "sph/pair_sph_params.h"
+
+namespace sph::commands {
+
+namespace {
+// Reads every word into the parameter struct; nothing is changed until all are valid.
+PairSphParams parse(const Args& args) {
+  PairSphParams params;
+  // LIGGGHTS-PFM's names with a 2d suffix are aliases: the normalisation follows `dimension`.
+  const size_t kernel = args.choice(2, {"cubicspline", "wendland", "cubicspline2d", "wendland2d"},
+                                    "a kernel (cubicspline or wendland)");
+  params.kernel = kernel % 2 == 0 ? KernelKind::CubicSpline : KernelKind::Wendland;
+  params.h = args.positiveReal(3, "H, the smoothing length in m (a positive number)");
+
+  for (size_t i = 4; i < args.size();) {
+    const std::string& keyword = args[i];
+    const auto once = [&](bool seen) {
+      if (seen) args.failWith(i, fmt::format("{} given twice", keyword));
+    };
+    if (keyword == "artVisc") {
+      once(params.artVisc.has_value());
+      ArtificialViscosity a;
+      a.alpha = args.nonNegativeReal(i + 1, "ALPHA after artVisc (a number >= 0)");
+      a.beta = args.nonNegativeReal(i + 2, "BETA after artVisc (a number >= 0)");
+      a.soundSpeed = args.positiveReal(i + 3, "CAB after artVisc, the sound speed in m/s (> 0)");
+      a.eta2 = args.positiveReal(
+          i + 4, "ETA2 after artVisc, eta^2 in m^2 added to r^2 (> 0, typically 0.01 H^2)");
+      params.artVisc = a;
+      i += 5;
+    } else if (keyword == "tensCorr") {
+      once(params.tensCorr.has_value());
+      TensileCorrection t;
+      t.epsilon = args.positiveReal(i + 1, "EPSILON after tensCorr (a positive number, e.g. 0.2)");
+      i += 2;
+      // An optional DELTAP: the next word, when it is a number rather than a keyword.
+      if (i < args.size() && parseReal(args[i])) {
+        t.deltaP = args.positiveReal(i, "DELTAP after tensCorr EPSILON, a spacing in m (> 0)");
+        ++i;
+      }
+      params.tensCorr = t;
+    } else if (keyword == "laminarVisc") {
+      once(params.laminarVisc.has_value());
+      params.laminarVisc =
+          LaminarViscosity{args.positiveReal(i + 1, "NU after laminarVisc, in m^2/s (> 0)")};
+      i += 2;
+    } else {
+      args.fail(i, "artVisc, tensCorr or laminarVisc");
+    }
+  }
+  return params;
+}
+
+void run(Session& session, const Args& args) {
+  args.expectCount(2, 2, -1, "KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...]");
+  session.system().pair = parse(args);
+}
+}  // namespace
+
+Entry pairSphEntry() {
+  return {EntryKind::PairStyle,
+          "sph",
+          "weakly compressible SPH (Monaghan)",
+          "pair_style sph KERNEL H [artVisc ALPHA BETA CAB ETA2] [tensCorr EPSILON [DELTAP]] "
+          "[laminarVisc NU]",
+          R"help(Weakly compressible SPH after Monaghan (1992, 2005): momentum
+  dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab + R f_ab^4) grad_a W_ab
+with pressures from an equation of state (fix sph/pressure) and densities from fix
+sph/density/continuity or sph/density/summation. Follow it with `pair_coeff * *`.
+
+Arguments:
+  KERNEL   cubicspline (Monaghan & Lattanzio 1985) or wendland (Wendland C2); support 2H,
+           normalised for the current dimension. cubicspline2d and wendland2d are accepted
+           as aliases (the LIGGGHTS names).
+  H        the smoothing length in m. NOTE: the kernel reaches 2H; LAMMPS's SPH "h" is the
+           support itself, so LAMMPS h = 2 H.
+
+Keywords (each at most once, in any order):
+  artVisc ALPHA BETA CAB ETA2
+           Monaghan artificial viscosity for approaching pairs (v_ab . r_ab < 0):
+             Pi_ab = (-ALPHA CAB mu_ab + BETA mu_ab^2) / rhobar_ab,
+             mu_ab = H v_ab . r_ab / (r_ab^2 + ETA2)
+           ALPHA, BETA >= 0; CAB the sound speed in m/s (> 0); ETA2 > 0 is eta^2 itself,
+           in m^2, added to r^2: the advice eta^2 = 0.01 H^2 gives 1e-8 for H = 0.001.
+           It acts like a kinematic viscosity of about ALPHA H CAB / 8 (2D).
+  tensCorr EPSILON [DELTAP]
+           Monaghan (2000) tensile correction R f_ab^4 with R = R_a + R_b,
+           R_a = EPSILON |P_a|/rho_a^2 where P_a < 0 (else 0), f_ab = W(r_ab)/W(DELTAP).
+           EPSILON > 0 (0.2 is usual); DELTAP in m defaults to the lattice's nearest spacing.
+  laminarVisc NU
+           Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity NU in m^2/s.
+
+A term that is not switched on costs nothing.
+
+Examples:
+  pair_style sph wendland 0.001 artVisc 1e-4 0 1484. 1e-8
+  pair_style sph cubicspline 0.001 artVisc 1e-4 0 480 1e-8 tensCorr 0.2
+  pair_style sph wendland 2.5e-5 laminarVisc 1e-6)help",
+          run};
+}
+
+}  // namespace sph::commands

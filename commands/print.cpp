@@ -1,0 +1,80 @@
+// print "TEXT" [file F] [append F] [screen yes|no]
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "core/error.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+struct PrintParams {
+  std::string text;
+  std::string file;  // "" = none
+  bool append = false;
+  bool screen = true;
+};
+
+bool isKeyword(const std::string& w) {
+  return w == "file" || w == "append" || w == "screen";
+}
+
+void run(Session& session, const Args& args) {
+  args.expectCount(1, 1, -1, "\"TEXT\" [file F] [append F] [screen yes|no]");
+  PrintParams params;
+  // The text is every word up to the first keyword; quoted text was left alone by the reader,
+  // so it is substituted now.
+  size_t i = 1;
+  std::string raw = args[i++];
+  while (i < args.size() && !isKeyword(args[i])) raw += " " + args[i++];
+  for (; i < args.size(); i += 2) {
+    const size_t key = args.choice(i, {"file", "append", "screen"}, "file, append or screen");
+    if (key == 2) {
+      params.screen = args.choice(i + 1, {"yes", "no"}, "yes or no after screen") == 0;
+    } else {
+      params.file = args.word(i + 1, "a file name");
+      params.append = key == 1;
+    }
+  }
+  params.text = session.substitute(raw);
+
+  if (!params.file.empty()) {
+    std::FILE* f = std::fopen(params.file.c_str(), params.append ? "a" : "w");
+    if (!f) {
+      throw InputError(
+          fmt::format("print: cannot open '{}': {}", params.file, std::strerror(errno)));
+    }
+    std::fprintf(f, "%s\n", params.text.c_str());
+    std::fclose(f);
+  }
+  if (params.screen) session.log().toScreen(params.text);
+  session.log().toLogFile(params.text);
+}
+}  // namespace
+
+Entry printEntry() {
+  return {EntryKind::Command,
+          "print",
+          "print a text after variable substitution",
+          "print \"TEXT\" [file F] [append F] [screen yes|no]",
+          R"help(Prints TEXT on the screen and in the log. ${NAME}, $N and $(EXPR[:FORMAT]) in TEXT
+are substituted when print runs, also inside quotes, so a print inside a loop shows the
+current values.
+
+Keywords:
+  file F       also write TEXT to file F (replacing it)
+  append F     also append TEXT to file F
+  screen no    not on the screen (the log still gets it)
+
+Examples:
+  print "step $(step): rho max = $(reduce(max,all,rho):%.6g)"
+  print "${name} done" append results.txt screen no)help",
+          run};
+}
+
+}  // namespace sph::commands

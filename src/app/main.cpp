@@ -1,0 +1,75 @@
+// sph: the command-line entry point. Parses the flags, sets up the session, then reads a
+// script (-in FILE or stdin) or runs the interactive shell on a terminal.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/registry.h"
+#include "app/session.h"
+#include "app/version.h"
+#include "core/error.h"
+#include "shell/interactive.h"
+#include "shell/interpreter.h"
+
+int main(int argc, char** argv) {
+  using namespace sph;
+  CommandLine options;
+  try {
+    options = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "ERROR: command line: %s\n", e.what());
+    return 1;
+  }
+  const Registry& registry = commandRegistry();
+  if (options.help) {
+    std::fputs(usageText(registry).c_str(), stdout);
+    return 0;
+  }
+  if (options.version) {
+    std::printf("sph %s\n", kVersion);
+    return 0;
+  }
+
+  Session session(registry);
+  session.safeMode = options.safe;
+  session.log().setScreen(options.screen);
+  if (options.echo) session.interpreter().setEcho(*options.echo);
+  try {
+    if (options.logFile) session.log().openLogFile(*options.logFile, false);
+    for (const auto& [name, values] : options.vars) {
+      Variable v;
+      v.style = VariableStyle::Index;
+      v.values = values;
+      session.variables().define(name, v);
+    }
+  } catch (const InputError& e) {
+    session.log().error(std::string("ERROR: ") + e.what());
+    return 1;
+  }
+
+  const bool terminal = isatty(STDIN_FILENO) != 0;
+  int status = 0;
+  try {
+    if (options.inputFile) {
+      session.interpreter().runFile(*options.inputFile);
+      if (options.interactive) status = runInteractiveShell(session);
+    } else if (terminal) {
+      std::printf(
+          "sph %s: smoothed-particle hydrodynamics. Type help for the commands, "
+          "Ctrl-D to leave.\n",
+          kVersion);
+      status = runInteractiveShell(session);
+    } else {
+      session.interpreter().runStream(std::cin, "stdin");
+    }
+  } catch (const LocatedError& e) {
+    session.log().error(e.what());
+    status = 1;
+  } catch (const QuitRequest& quit) {
+    status = quit.status;
+  }
+  session.log().flush();
+  return status;
+}

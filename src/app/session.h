@@ -1,0 +1,58 @@
+#pragma once
+#include <memory>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include "app/registry.h"
+#include "app/system.h"
+#include "core/expression.h"
+#include "core/log.h"
+#include "core/variables.h"
+
+namespace sph {
+
+class Interpreter;
+
+// Everything one run of sph owns: the registry it dispatches through, the log, the variables,
+// the engine state and the interpreter reading the input. Commands receive it.
+class Session {
+ public:
+  explicit Session(const Registry& registry);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  const Registry& registry() const { return registry_; }
+  Log& log() { return log_; }
+  Variables& variables() { return variables_; }
+  const Variables& variables() const { return variables_; }
+  System& system() { return system_; }
+  const System& system() const { return system_; }
+  Interpreter& interpreter() { return *interpreter_; }
+  ExpressionHost& expressionHost() { return *host_; }
+
+  // Parses and evaluates an expression now (for `$(...)`, `if`, `print`). Throws InputError
+  // naming the expression and the problem.
+  double evaluate(const std::string& expression);
+  // The text `${name}` stands for. Throws InputError for an undefined variable.
+  std::string variableText(const std::string& name);
+  // `$`-substitutes text the reader left alone because it was quoted (`print`, `if`).
+  std::string substitute(std::string_view text);
+
+  // `clear`: back to the empty engine state; variables, log and settings stay.
+  void clear();
+
+  bool safeMode = false;     // -safe: `shell` is refused
+  bool interactive = false;  // reading from the terminal
+
+ private:
+  const Registry& registry_;
+  Log log_;
+  Variables variables_;
+  System system_;
+  std::unique_ptr<ExpressionHost> host_;
+  std::unique_ptr<Interpreter> interpreter_;
+};
+
+}  // namespace sph

@@ -1,0 +1,39 @@
+#pragma once
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace sph {
+
+// The one way sph talks to people: normal output goes to the screen (stdout) and the log
+// file; warnings and errors go to stderr and the log file, so a `-screen none` run or a
+// piped run still shows what went wrong.
+class Log {
+ public:
+  Log() = default;
+  ~Log();
+  Log(const Log&) = delete;
+  Log& operator=(const Log&) = delete;
+
+  void setScreen(bool on) { screen_ = on; }
+  bool screen() const { return screen_; }
+
+  // Opens (or appends to) the log file; closes the previous one. Throws InputError.
+  void openLogFile(const std::string& path, bool append);
+  void closeLogFile();
+  const std::string& logPath() const { return logPath_; }
+
+  void message(std::string_view text);    // screen + log, newline added
+  void toScreen(std::string_view text);   // screen only, newline added
+  void toLogFile(std::string_view text);  // log only, newline added
+  void warning(std::string_view text);    // "WARNING: text"
+  void error(std::string_view text);      // text as given (already starts with "ERROR:")
+  void flush();
+
+ private:
+  bool screen_ = true;
+  std::FILE* logFile_ = nullptr;
+  std::string logPath_;
+};
+
+}  // namespace sph

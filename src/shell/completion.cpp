@@ -1,0 +1,85 @@
+#include "shell/completion.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "app/session.h"
+
+namespace sph {
+
+namespace {
+std::vector<std::string> splitOnSpace(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+void addStyles(const Registry& registry, EntryKind kind, std::vector<std::string>& out) {
+  for (const auto& name : registry.names(kind)) out.push_back(name);
+}
+}  // namespace
+
+Completion completeWord(const Session& session, std::string_view lineBefore,
+                        std::string_view partial) {
+  Completion result;
+  std::vector<std::string> all;
+  const Registry& registry = session.registry();
+  std::string prefix;  // put in front of each candidate (v_)
+  std::string_view stem = partial;
+
+  if (lineBefore.size() >= 2 && lineBefore.substr(lineBefore.size() - 2) == "${") {
+    all = session.variables().names();
+    result.appendAfter = '}';
+  } else if (partial.substr(0, 2) == "v_") {
+    all = session.variables().names();
+    prefix = "v_";
+    stem = partial.substr(2);
+  } else {
+    const auto words = splitOnSpace(lineBefore);
+    const size_t n = words.size();
+    const std::string command = n ? words[0] : "";
+    const auto groups = session.system().groups.names();
+    if (n == 0) {
+      addStyles(registry, EntryKind::Command, all);
+    } else if (command == "pair_style" && n == 1) {
+      addStyles(registry, EntryKind::PairStyle, all);
+    } else if ((command == "fix" || command == "dump" || command == "compute") && n == 2) {
+      all = groups;
+    } else if (command == "fix" && n == 3) {
+      addStyles(registry, EntryKind::FixStyle, all);
+    } else if (command == "dump" && n == 3) {
+      addStyles(registry, EntryKind::DumpStyle, all);
+    } else if (command == "compute" && n == 3) {
+      addStyles(registry, EntryKind::ComputeStyle, all);
+    } else if (command == "region" && n == 2) {
+      addStyles(registry, EntryKind::RegionStyle, all);
+    } else if (command == "help" && n == 1) {
+      for (const auto& e : registry.all()) all.push_back(e.name);
+    } else if ((command == "variable" && n == 1) || command == "next") {
+      all = session.variables().names();
+    } else if (command == "variable" && n == 2) {
+      all = {"index", "loop", "equal", "string", "atom", "delete"};
+    } else if ((command == "group" || command == "velocity") && n == 1) {
+      all = groups;
+    } else if (command == "info" && n == 1) {
+      all = {"system", "particles", "fixes", "pairs", "variables"};
+    } else if (command == "echo" && n == 1) {
+      all = {"none", "screen", "log", "both"};
+    } else if ((command == "include" && n == 1) || (command == "log" && n == 1) ||
+               (command == "jump" && n == 1)) {
+      result.wantsFileName = true;
+      if (command == "jump") all = {"SELF"};
+    }
+  }
+  for (const auto& candidate : all) {
+    if (candidate.compare(0, stem.size(), stem) == 0)
+      result.candidates.push_back(prefix + candidate);
+  }
+  std::sort(result.candidates.begin(), result.candidates.end());
+  result.candidates.erase(std::unique(result.candidates.begin(), result.candidates.end()),
+                          result.candidates.end());
+  return result;
+}
+
+}  // namespace sph

@@ -1,0 +1,118 @@
+#include "shell/interactive.h"
+
+// clang-format off
+#include <cstdio>
+#include <readline/readline.h>
+#include <readline/history.h>
+// clang-format on
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "app/session.h"
+#include "core/error.h"
+#include "shell/completion.h"
+#include "shell/interpreter.h"
+#include "shell/words.h"
+
+namespace sph {
+
+namespace {
+Session* gSession = nullptr;  // readline's callbacks are plain functions
+Completion gCompletion;
+
+char* nextCandidate(const char* /*text*/, int state) {
+  static size_t index = 0;
+  if (state == 0) index = 0;
+  if (index >= gCompletion.candidates.size()) return nullptr;
+  return strdup(gCompletion.candidates[index++].c_str());
+}
+
+char** completeLine(const char* text, int start, int /*end*/) {
+  const std::string before(rl_line_buffer, static_cast<size_t>(start));
+  gCompletion = completeWord(*gSession, before, text);
+  rl_completion_append_character = gCompletion.appendAfter;
+  rl_attempted_completion_over = gCompletion.wantsFileName ? 0 : 1;
+  if (gCompletion.candidates.empty()) return nullptr;
+  return rl_completion_matches(text, nextCandidate);
+}
+
+// Ctrl-C at the prompt throws away what was typed and shows a fresh prompt.
+void clearLineOnInterrupt(int) {
+  rl_crlf();
+  rl_replace_line("", 0);
+  rl_on_new_line();
+  rl_redisplay();
+}
+
+std::string historyPath() {
+  if (const char* path = std::getenv("SPH_HISTORY")) return path;
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.sph_history";
+}
+}  // namespace
+
+int runInteractiveShell(Session& session) {
+  gSession = &session;
+  session.interactive = true;
+  rl_readline_name = "sph";
+  rl_attempted_completion_function = completeLine;
+  rl_basic_word_break_characters = const_cast<char*>(" \t\n\"'(){}*+-/^%,<>=!&|:");
+  const std::string history = historyPath();
+  if (read_history(history.c_str()) != 0) write_history(history.c_str());  // create it
+  stifle_history(2000);
+  std::signal(SIGINT, clearLineOnInterrupt);
+
+  int status = 0;
+  while (true) {
+    char* first = readline("sph> ");
+    if (!first) {  // Ctrl-D
+      std::fputc('\n', stdout);
+      break;
+    }
+    std::string line = first;
+    std::free(first);
+    // Keep reading while the command continues (`&`) or a `"""` is open.
+    while (true) {
+      const bool tripleOpen = hasOpenTripleQuote(line);
+      if (!tripleOpen && !continuesOnNextLine(line)) break;
+      char* more = readline("...> ");
+      if (!more) break;
+      if (tripleOpen) {
+        line += "\n";
+      } else {
+        line.erase(line.find_last_of('&'));
+        line += " ";
+      }
+      line += more;
+      std::free(more);
+    }
+    if (line.find_first_not_of(" \t") != std::string::npos) {
+      HIST_ENTRY* last =
+          history_length > 0 ? history_get(history_base + history_length - 1) : nullptr;
+      if (!last || line != last->line) {
+        add_history(line.c_str());
+        append_history(1, history.c_str());
+        history_truncate_file(history.c_str(), 2000);
+      }
+    }
+    try {
+      session.interpreter().executeTerminalLine(line);
+    } catch (const LocatedError& e) {
+      session.log().error(e.what());
+    } catch (const QuitRequest& quit) {
+      status = quit.status;
+      break;
+    }
+    session.log().flush();
+  }
+  std::signal(SIGINT, SIG_DFL);
+  gSession = nullptr;
+  return status;
+}
+
+}  // namespace sph
