@@ -40,7 +40,7 @@ void Log::message(std::string_view text) {
 }
 
 void Log::toScreen(std::string_view text) {
-  if (screen_) writeLine(stdout, text);
+  if (screen_) writeLine(out_, text);
 }
 
 void Log::toLogFile(std::string_view text) {
@@ -50,19 +50,19 @@ void Log::toLogFile(std::string_view text) {
 void Log::warning(std::string_view text) {
   std::string line = "WARNING: ";
   line += text;
-  std::fflush(stdout);
-  writeLine(stderr, line);
+  std::fflush(out_);
+  writeLine(err_, line);
   toLogFile(line);
 }
 
 void Log::error(std::string_view text) {
-  std::fflush(stdout);
-  writeLine(stderr, text);
+  std::fflush(out_);
+  writeLine(err_, text);
   toLogFile(text);
 }
 
 void Log::flush() {
-  std::fflush(stdout);
+  std::fflush(out_);
   if (logFile_) std::fflush(logFile_);
 }
 

@@ -16,6 +16,8 @@ class Log {
   Log& operator=(const Log&) = delete;
 
   void setScreen(bool on) { screen_ = on; }
+  // Where screen output and warnings/errors go (stdout and stderr unless tests redirect).
+  void setStreams(std::FILE* out, std::FILE* err) { out_ = out, err_ = err; }
   bool screen() const { return screen_; }
 
   // Opens (or appends to) the log file; closes the previous one. Throws InputError.
@@ -32,6 +34,8 @@ class Log {
 
  private:
   bool screen_ = true;
+  std::FILE* out_ = stdout;
+  std::FILE* err_ = stderr;
   std::FILE* logFile_ = nullptr;
   std::string logPath_;
 };

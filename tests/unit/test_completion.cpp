@@ -1,0 +1,45 @@
+// TAB completion candidates, without readline: what the shell offers in each position.
+#include <catch2/catch.hpp>
+
+#include "app/registry.h"
+#include "app/session.h"
+#include "shell/completion.h"
+
+using namespace sph;
+
+TEST_CASE("command names complete first on a line", "[completion]") {
+  Session session(commandRegistry());
+  CHECK(completeWord(session, "", "pair_sty").candidates == std::vector<std::string>{"pair_style"});
+  CHECK(completeWord(session, "", "in").candidates == std::vector<std::string>{"include", "info"});
+  CHECK(completeWord(session, "", "zzz").candidates.empty());
+}
+
+TEST_CASE("style names complete after the command that names them", "[completion]") {
+  Session session(commandRegistry());
+  CHECK(completeWord(session, "pair_style ", "s").candidates == std::vector<std::string>{"sph"});
+  CHECK(completeWord(session, "help ", "pair_s").candidates ==
+        std::vector<std::string>{"pair_style"});
+  CHECK(completeWord(session, "fix 1 ", "a").candidates == std::vector<std::string>{"all"});
+  CHECK(completeWord(session, "info ", "p").candidates ==
+        std::vector<std::string>{"pairs", "particles"});
+}
+
+TEST_CASE("variable names complete after v_ and ${", "[completion]") {
+  Session session(commandRegistry());
+  Variable v;
+  v.values = {"1"};
+  session.variables().define("height", v);
+  session.variables().define("h0", v);
+  CHECK(completeWord(session, "print $(2*", "v_he").candidates ==
+        std::vector<std::string>{"v_height"});
+  const Completion braces = completeWord(session, "print ${", "h");
+  CHECK(braces.candidates == std::vector<std::string>{"h0", "height"});
+  CHECK(braces.appendAfter == '}');
+  CHECK(completeWord(session, "next ", "").candidates == std::vector<std::string>{"h0", "height"});
+}
+
+TEST_CASE("file names are left to readline after include", "[completion]") {
+  Session session(commandRegistry());
+  CHECK(completeWord(session, "include ", "sc").wantsFileName);
+  CHECK_FALSE(completeWord(session, "", "sc").wantsFileName);
+}
