@@ -1,8 +1,19 @@
 #pragma once
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "domain/box.h"
+#include "domain/lattice.h"
+#include "domain/region.h"
+#include "fixes/fix.h"
+#include "neighbor/neighbor_settings.h"
+#include "output/compute.h"
+#include "output/dump.h"
+#include "output/thermo_settings.h"
 #include "particles/groups.h"
 #include "particles/particles.h"
 #include "sph/pair_sph_params.h"
@@ -10,16 +21,43 @@
 namespace sph {
 
 // The engine state a script builds up: what `clear` throws away. Variables are not part of
-// it (as in LAMMPS, `clear` keeps them).
+// it (as in LAMMPS, `clear` keeps them). Commands validate their words completely and only
+// then change it.
 struct System {
   std::string units = "si";
   int dimension = 3;
+  bool atomStyleSet = false;  // atom_style sph given
+  Box box;
+  std::optional<Lattice> lattice;
+  std::map<std::string, RegionPtr> regions;
+
+  int ntypes = 0;                 // set by create_box
+  std::vector<double> typeMass;   // index 1..ntypes; 0 = not set
   Particles particles;
   Groups groups;
+
   std::optional<PairSphParams> pair;
+  // pair_coeff: interacts[I * (ntypes + 1) + J] for types I, J (1-based); empty = none given.
+  std::vector<bool> interacts;
+
+  std::vector<std::unique_ptr<Fix>> fixes;        // in the order given
+  std::vector<std::unique_ptr<Compute>> computes;
+  std::vector<std::unique_ptr<Dump>> dumps;
+  NeighborSettings neighbor;
+  ThermoSettings thermo;
+
   std::int64_t step = 0;
   double time = 0.0;
   double dt = 1e-8;  // LAMMPS's default for units si; scenes set their own
+  std::int64_t lostParticles = 0;  // dropped under thermo_modify lost ignore
+
+  Fix* findFix(const std::string& id) const;
+  Compute* findCompute(const std::string& id) const;
+  Dump* findDump(const std::string& id) const;
+  // Whether types i and j interact through the pair style (pair_coeff).
+  bool pairInteracts(int i, int j) const {
+    return interacts[static_cast<size_t>(i * (ntypes + 1) + j)];
+  }
 };
 
 }  // namespace sph

@@ -8,23 +8,53 @@ namespace sph {
 using Vec3 = Eigen::Vector3d;
 
 // The particle store, structure of arrays: one contiguous array per field. Owned particles
-// come first, ghost particles (periodic images, later halo copies) after them.
+// come first (indices 0..owned()-1), ghost particles (periodic images now, halo copies of
+// other ranks later) after them. A ghost is a copy of owned particle ghostSource[g - owned()]
+// shifted by ghostShift[g - owned()].
 class Particles {
  public:
+  // State (owned and ghosts).
   std::vector<std::int64_t> id;
-  std::vector<int> type;
+  std::vector<int> type;                 // 1..ntypes
   std::vector<std::uint32_t> groupMask;  // bit g set: member of group g (bit 0: all)
-  std::vector<Vec3> x, v, f;
-  std::vector<double> mass, rho, p, e;
+  std::vector<Vec3> x, v;
+  std::vector<double> mass, rho, e;      // e: specific internal energy (J/kg)
+  // Derived each step.
+  std::vector<Vec3> f;                   // force (N), owned only meaningful
+  std::vector<double> p;                 // pressure from the equation of state
+  std::vector<double> drho, de;          // time derivatives of rho and e (owned)
+  std::vector<double> soundSpeed;        // c from the equation of state
+  std::vector<double> pOverRho2;         // P/rho^2, once per particle, never per pair
+  std::vector<double> tensileR;          // Monaghan (2000) R_a = eps |P|/rho^2 where P < 0
+  // Integrator scratch: the half-step state of the kick-drift-kick scheme (owned).
+  std::vector<Vec3> vHalf;
+  std::vector<double> rhoHalf, eHalf;
+  // Ghost bookkeeping, one entry per ghost.
+  std::vector<std::uint32_t> ghostSource;
+  std::vector<Vec3> ghostShift;
 
   size_t owned() const { return owned_; }
   size_t size() const { return id.size(); }
+  size_t ghosts() const { return id.size() - owned_; }
 
-  // Appends an owned particle (only while there are no ghosts); returns its index.
+  // Appends an owned particle (only while there are no ghosts); returns its index. Velocity,
+  // force, pressure and energy start at zero.
   size_t addOwned(std::int64_t id, int type, const Vec3& position, double mass, double rho);
+  // Removes the owned particles with remove[i] true, keeping the order of the others.
+  void removeOwned(const std::vector<bool>& remove);
+  // Reorders owned particles: new index k holds old particle order[k] (a permutation).
+  void permuteOwned(const std::vector<std::uint32_t>& order);
+  // Drops all ghosts, then appends copies of owned particles shifted by `shift`.
+  void clearGhosts();
+  void addGhost(std::uint32_t source, const Vec3& shift);
+  // Copies the state of each ghost's source into it (positions shifted).
+  void refreshGhosts();
+  // The largest id in use (0 when empty).
+  std::int64_t maxId() const;
   void clear();
 
  private:
+  void resizeAll(size_t n);
   size_t owned_ = 0;
 };
 

@@ -1,0 +1,40 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace sph {
+
+struct RunContext;
+
+// A fix: something done to a group of particles at fixed points of every step, in the order
+// of LAMMPS's Verlet loop:
+//   initialIntegrate → (neighbours) → preForce → pair forces → postForce → finalIntegrate →
+//   endOfStep
+// Each fix holds its own typed parameters; commands/fix_*.cpp build it from the words.
+class Fix {
+ public:
+  Fix(std::string id, std::string group, std::uint32_t groupBit)
+      : id_(std::move(id)), group_(std::move(group)), groupBit_(groupBit) {}
+  virtual ~Fix() = default;
+
+  const std::string& id() const { return id_; }
+  const std::string& group() const { return group_; }
+  std::uint32_t groupBit() const { return groupBit_; }
+
+  virtual std::string style() const = 0;
+  // Its parameters in words, for `info fixes`.
+  virtual std::string describe() const = 0;
+
+  virtual void setup(RunContext&) {}  // once at the start of each run, after the first forces
+  virtual void initialIntegrate(RunContext&) {}
+  virtual void preForce(RunContext&) {}
+  virtual void postForce(RunContext&) {}
+  virtual void finalIntegrate(RunContext&) {}
+  virtual void endOfStep(RunContext&) {}
+
+ private:
+  std::string id_, group_;
+  std::uint32_t groupBit_;
+};
+
+}  // namespace sph

@@ -1,0 +1,33 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace sph {
+
+struct System;
+
+// A dump: particle snapshots written every `every` steps (and by write_dump once).
+class Dump {
+ public:
+  Dump(std::string id, std::string group, std::uint32_t groupBit, int every)
+      : id_(std::move(id)), group_(std::move(group)), groupBit_(groupBit), every_(every) {}
+  virtual ~Dump() = default;
+
+  const std::string& id() const { return id_; }
+  const std::string& group() const { return group_; }
+  std::uint32_t groupBit() const { return groupBit_; }
+  int every() const { return every_; }
+  void setEvery(int every) { every_ = every; }
+
+  virtual std::string style() const = 0;
+  virtual std::string describe() const = 0;
+  // Writes the snapshot of the current step. Throws RunError when the file cannot be written.
+  virtual void write(const System& system) = 0;
+
+ private:
+  std::string id_, group_;
+  std::uint32_t groupBit_;
+  int every_;
+};
+
+}  // namespace sph

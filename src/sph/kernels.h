@@ -1,0 +1,85 @@
+#pragma once
+#include <cmath>
+#include <numbers>
+
+#include "sph/pair_sph_params.h"
+
+namespace sph {
+
+// SPH kernels as small value types: W(r), and gradFactor(r) = (1/r) dW/dr so that
+// ∇_a W_ab = gradFactor(r_ab) * (x_a - x_b) with no division in the pair loop. Support 2h,
+// normalised so that ∫ W dV = 1 in DIM dimensions.
+
+// Cubic B-spline, Monaghan & Lattanzio (1985) eq. (2.6), q = r/h:
+//   W = σ/h^d [1 - 3/2 q² + 3/4 q³]  (0 ≤ q < 1),  σ/h^d [1/4 (2 - q)³]  (1 ≤ q < 2)
+// with σ = 10/(7π) in 2D and 1/π in 3D.
+template <int Dim>
+struct CubicSplineKernel {
+  double h, invH, norm;
+  explicit CubicSplineKernel(double smoothing)
+      : h(smoothing),
+        invH(1.0 / smoothing),
+        norm((Dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi) /
+             std::pow(smoothing, Dim)) {}
+  double support() const { return 2.0 * h; }
+  double W(double r) const {
+    const double q = r * invH;
+    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) return norm * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    return 0.0;
+  }
+  // (1/r) dW/dr: dW/dq = -3q + 9/4 q² (q < 1), -3/4 (2 - q)² (q < 2).
+  double gradFactor(double r) const {
+    const double q = r * invH;
+    const double scale = norm * invH * invH;
+    if (q < 1.0) return scale * (-3.0 + 2.25 * q);
+    if (q < 2.0) return -scale * 0.75 * (2.0 - q) * (2.0 - q) / q;
+    return 0.0;
+  }
+};
+
+// Wendland C2 (Wendland 1995; Dehnen & Aly 2012 table 1), support 2h, q = r/h:
+//   W = α_d (1 - q/2)^4 (2q + 1) for q < 2, α_d = 7/(4π h²) in 2D, 21/(16π h³) in 3D.
+// dW/dq = -5 q (1 - q/2)³, so (1/r) dW/dr = -5 α_d/h² (1 - q/2)³ has no 1/q singularity.
+template <int Dim>
+struct WendlandKernel {
+  double h, invH, norm;
+  explicit WendlandKernel(double smoothing)
+      : h(smoothing),
+        invH(1.0 / smoothing),
+        norm((Dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi)) /
+             std::pow(smoothing, Dim)) {}
+  double support() const { return 2.0 * h; }
+  double W(double r) const {
+    const double q = r * invH;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    const double t2 = t * t;
+    return norm * t2 * t2 * (2.0 * q + 1.0);
+  }
+  double gradFactor(double r) const {
+    const double q = r * invH;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * norm * invH * invH * t * t * t;
+  }
+};
+
+// Calls f(kernel) with the concrete kernel for (kind, dimension): the one place a run picks
+// its kernel type, so every loop after it is specialised at compile time.
+template <typename F>
+decltype(auto) withKernel(KernelKind kind, int dimension, double h, F&& f) {
+  if (dimension == 2) {
+    if (kind == KernelKind::Wendland) return f(WendlandKernel<2>(h));
+    return f(CubicSplineKernel<2>(h));
+  }
+  if (kind == KernelKind::Wendland) return f(WendlandKernel<3>(h));
+  return f(CubicSplineKernel<3>(h));
+}
+
+// W(r) for a kernel chosen at run time (set-up code, not loops).
+inline double kernelValue(KernelKind kind, int dimension, double h, double r) {
+  return withKernel(kind, dimension, h, [r](const auto& k) { return k.W(r); });
+}
+
+}  // namespace sph
