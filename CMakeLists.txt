@@ -18,7 +18,8 @@ find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 
-add_compile_options(-Wall -Wextra)
+# -Wno-restrict: GCC 12 reports false positives in std::string concatenation (GCC PR 105329).
+add_compile_options(-Wall -Wextra -Wno-restrict)
 
 # The engine and shell as a library: everything under src/ but main.cpp.
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)

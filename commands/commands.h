@@ -2,6 +2,12 @@
 // One factory per command or style file in commands/; command_list.cpp registers them all.
 #include "app/registry.h"
 
+namespace sph {
+struct OutputField;
+struct DumpVtuParams;
+struct DumpCustomParams;
+}  // namespace sph
+
 namespace sph::commands {
 
 Entry clearEntry();
@@ -20,7 +26,80 @@ Entry printEntry();
 Entry quitEntry();
 Entry shellEntry();
 Entry variableEntry();
+Entry fixEntry();
+Entry unfixEntry();
+Entry timestepEntry();
+Entry neighborEntry();
+Entry neighModifyEntry();
+Entry runEntry();
 
 Entry pairSphEntry();
+
+// scene set-up
+Entry unitsEntry();
+Entry dimensionEntry();
+Entry boundaryEntry();
+Entry atomStyleEntry();
+Entry latticeEntry();
+Entry regionEntry();
+Entry createBoxEntry();
+Entry createAtomsEntry();
+Entry deleteAtomsEntry();
+Entry massEntry();
+Entry setEntry();
+Entry groupEntry();
+Entry velocityEntry();
+Entry readDataEntry();
+Entry writeDataEntry();
+Entry pairCoeffEntry();
+
+// region styles
+Entry regionBlockEntry();
+Entry regionSphereEntry();
+Entry regionCylinderEntry();
+Entry regionPrismEntry();
+Entry regionUnionEntry();
+Entry regionIntersectEntry();
+
+Entry fixNveSphEntry();
+Entry fixNveSphStationaryEntry();
+Entry fixSphPressureEntry();
+Entry fixSphDensityContinuityEntry();
+Entry fixSphDensitySummationEntry();
+Entry fixSphDensityCorrEntry();
+Entry fixSphDensityDiffusionEntry();
+Entry fixGravityEntry();
+Entry fixWallSphEntry();
+Entry fixWallRegionSphEntry();
+Entry fixSetforceEntry();
+Entry fixAddforceEntry();
+Entry fixEnforce2dEntry();
+Entry fixDtSphEntry();
+Entry fixCheckTimestepSphEntry();
+
+// output: thermo, dumps, computes
+Entry thermoEntry();
+Entry thermoStyleEntry();
+Entry thermoModifyEntry();
+Entry dumpEntry();
+Entry dumpModifyEntry();
+Entry undumpEntry();
+Entry writeDumpEntry();
+Entry computeEntry();
+Entry uncomputeEntry();
+Entry dumpVtuEntry();
+Entry dumpCustomEntry();
+Entry computeReduceEntry();
+Entry computeSphRhoAtomEntry();
+Entry computeSphPAtomEntry();
+Entry computeSphIntegrityAtomEntry();
+
+// Shared by `dump`, its styles, `write_dump` and `compute reduce` (dump.cpp, dump_vtu.cpp,
+// dump_custom.cpp): N (word i) as a positive int; one per-particle field or c_ID of a
+// per-particle compute (word i; 3-vectors only with `vectors`); the words from FILE on.
+int dumpEvery(const Args& args, size_t i);
+OutputField parseDumpField(const Session& session, const Args& args, size_t i, bool vectors);
+DumpVtuParams parseDumpVtu(const Session& session, const Args& args, size_t fileWord, bool series);
+DumpCustomParams parseDumpCustom(const Session& session, const Args& args, size_t fileWord);
 
 }  // namespace sph::commands

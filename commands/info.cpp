@@ -30,6 +30,31 @@ std::string pairText(const System& s) {
   return out;
 }
 
+// The box, lattice and regions of the scene, one line each.
+std::string boxText(const System& s) {
+  std::string out = "box: none\n";
+  if (s.box.defined) {
+    std::string kinds;
+    for (auto b : s.box.boundary) {
+      kinds += b == BoundaryKind::Periodic ? " p" : b == BoundaryKind::Fixed ? " f" : " s";
+    }
+    out = fmt::format("box: ({} {} {}) to ({} {} {}) m, boundary{}\n", s.box.lo.x(), s.box.lo.y(),
+                      s.box.lo.z(), s.box.hi.x(), s.box.hi.y(), s.box.hi.z(), kinds);
+  }
+  if (s.lattice) {
+    static const char* const names[] = {"sq", "sq2", "hex", "sc", "bcc", "fcc"};
+    const Lattice& l = *s.lattice;
+    out += fmt::format("lattice: {} {} m, origin {} {} {}, nearest spacing {} m\n",
+                       names[static_cast<int>(l.style)], l.spacing, l.origin.x(), l.origin.y(),
+                       l.origin.z(), l.nearestSpacing());
+  } else {
+    out += "lattice: none\n";
+  }
+  std::string regions;
+  for (const auto& [id, r] : s.regions) regions += fmt::format(" {} ({})", id, r->style());
+  return out + "regions:" + (regions.empty() ? " none" : regions) + "\n";
+}
+
 std::string variablesText(const Session& session) {
   const auto& all = session.variables().all();
   if (all.empty()) return "variables: none\n";
@@ -54,6 +79,7 @@ void run(Session& session, const Args& args) {
       case 0:
         out += fmt::format("system: units {}, dimension {}, step {}, time {} s, timestep {} s\n",
                            s.units, s.dimension, s.step, s.time, s.dt);
+        out += boxText(s);
         break;
       case 1: {
         out += fmt::format("particles: {} owned, {} ghost\n", s.particles.owned(),
@@ -61,6 +87,9 @@ void run(Session& session, const Args& args) {
         std::string groups;
         for (const auto& g : s.groups.names()) groups += " " + g;
         out += "groups:" + groups + "\n";
+        std::string masses;
+        for (int t = 1; t <= s.ntypes; ++t) masses += fmt::format(" {}", s.typeMass[t]);
+        out += fmt::format("types: {}{}\n", s.ntypes, s.ntypes ? ", masses" + masses + " kg" : "");
         break;
       }
       case 2:

@@ -12,8 +12,14 @@ T* findById(const std::vector<std::unique_ptr<T>>& list, const std::string& id) 
 }
 }  // namespace
 
-Fix* System::findFix(const std::string& id) const { return findById(fixes, id); }
-Compute* System::findCompute(const std::string& id) const { return findById(computes, id); }
-Dump* System::findDump(const std::string& id) const { return findById(dumps, id); }
+Fix* System::findFix(const std::string& id) const {
+  return findById(fixes, id);
+}
+Compute* System::findCompute(const std::string& id) const {
+  return findById(computes, id);
+}
+Dump* System::findDump(const std::string& id) const {
+  return findById(dumps, id);
+}
 
 }  // namespace sph

@@ -31,8 +31,8 @@ struct System {
   std::optional<Lattice> lattice;
   std::map<std::string, RegionPtr> regions;
 
-  int ntypes = 0;                 // set by create_box
-  std::vector<double> typeMass;   // index 1..ntypes; 0 = not set
+  int ntypes = 0;                // set by create_box
+  std::vector<double> typeMass;  // index 1..ntypes; 0 = not set
   Particles particles;
   Groups groups;
 
@@ -40,7 +40,7 @@ struct System {
   // pair_coeff: interacts[I * (ntypes + 1) + J] for types I, J (1-based); empty = none given.
   std::vector<bool> interacts;
 
-  std::vector<std::unique_ptr<Fix>> fixes;        // in the order given
+  std::vector<std::unique_ptr<Fix>> fixes;  // in the order given
   std::vector<std::unique_ptr<Compute>> computes;
   std::vector<std::unique_ptr<Dump>> dumps;
   NeighborSettings neighbor;
@@ -48,7 +48,7 @@ struct System {
 
   std::int64_t step = 0;
   double time = 0.0;
-  double dt = 1e-8;  // LAMMPS's default for units si; scenes set their own
+  double dt = 1e-8;                // LAMMPS's default for units si; scenes set their own
   std::int64_t lostParticles = 0;  // dropped under thermo_modify lost ignore
 
   Fix* findFix(const std::string& id) const;

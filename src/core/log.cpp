@@ -1,5 +1,7 @@
 #include "core/log.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -40,6 +42,7 @@ void Log::message(std::string_view text) {
 }
 
 void Log::toScreen(std::string_view text) {
+  clearProgress();
   if (screen_) writeLine(out_, text);
 }
 
@@ -48,6 +51,7 @@ void Log::toLogFile(std::string_view text) {
 }
 
 void Log::warning(std::string_view text) {
+  clearProgress();
   std::string line = "WARNING: ";
   line += text;
   std::fflush(out_);
@@ -56,9 +60,27 @@ void Log::warning(std::string_view text) {
 }
 
 void Log::error(std::string_view text) {
+  clearProgress();
   std::fflush(out_);
   writeLine(err_, text);
   toLogFile(text);
+}
+
+bool Log::progressShown() const {
+  return screen_ && isatty(fileno(out_));
+}
+
+void Log::progress(std::string_view text) {
+  if (!progressShown()) return;
+  std::fprintf(out_, "\r\033[K%.*s", static_cast<int>(text.size()), text.data());
+  std::fflush(out_);
+  progressVisible_ = true;
+}
+
+void Log::clearProgress() {
+  if (!progressVisible_) return;
+  std::fputs("\r\033[K", out_);
+  progressVisible_ = false;
 }
 
 void Log::flush() {

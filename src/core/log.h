@@ -31,12 +31,18 @@ class Log {
   void warning(std::string_view text);    // "WARNING: text"
   void error(std::string_view text);      // text as given (already starts with "ERROR:")
   void flush();
+  // A progress line that rewrites itself (\r), only when the screen is a terminal; never in
+  // the log or piped output. clearProgress() wipes it before normal output.
+  bool progressShown() const;
+  void progress(std::string_view text);
+  void clearProgress();
 
  private:
   bool screen_ = true;
   std::FILE* out_ = stdout;
   std::FILE* err_ = stderr;
   std::FILE* logFile_ = nullptr;
+  bool progressVisible_ = false;
   std::string logPath_;
 };
 

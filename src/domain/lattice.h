@@ -11,7 +11,7 @@ enum class LatticeStyle { Sq, Sq2, Hex, Sc, Bcc, Fcc };
 // A lattice as in LAMMPS's `lattice` command, with SPACING the lattice constant in metres.
 struct Lattice {
   LatticeStyle style = LatticeStyle::Sq;
-  double spacing = 0.0;  // the lattice constant a (m)
+  double spacing = 0.0;        // the lattice constant a (m)
   Vec3 origin = Vec3::Zero();  // fractional offset of the basis within the unit cell, [0,1)
 
   // Edge lengths of the unit cell (m): lattice units → metres per axis (LAMMPS's xlattice

@@ -5,11 +5,12 @@
 namespace sph {
 
 struct RunContext;
+struct PhysicsConfig;
 
 // A fix: something done to a group of particles at fixed points of every step, in the order
 // of LAMMPS's Verlet loop:
-//   initialIntegrate → (neighbours) → preForce → pair forces → postForce → finalIntegrate →
-//   endOfStep
+//   initialIntegrate → (neighbours) → updateDensity → preForce → pair forces → postForce →
+//   finalIntegrate → endOfStep
 // Each fix holds its own typed parameters; commands/fix_*.cpp build it from the words.
 class Fix {
  public:
@@ -25,9 +26,12 @@ class Fix {
   // Its parameters in words, for `info fixes`.
   virtual std::string describe() const = 0;
 
+  // What the fix switches on in the pair loop (continuity, energy equation, δ-SPH).
+  virtual void contribute(PhysicsConfig&) const {}
   virtual void setup(RunContext&) {}  // once at the start of each run, after the first forces
   virtual void initialIntegrate(RunContext&) {}
-  virtual void preForce(RunContext&) {}
+  virtual void updateDensity(RunContext&) {}  // summation, Shepard: before the EOS
+  virtual void preForce(RunContext&) {}       // equations of state
   virtual void postForce(RunContext&) {}
   virtual void finalIntegrate(RunContext&) {}
   virtual void endOfStep(RunContext&) {}

@@ -24,6 +24,9 @@ class Dump {
   // Writes the snapshot of the current step. Throws RunError when the file cannot be written.
   virtual void write(const System& system) = 0;
 
+  // The step last written, so consecutive runs do not write the same step twice.
+  std::int64_t lastWrittenStep = -1;
+
  private:
   std::string id_, group_;
   std::uint32_t groupBit_;

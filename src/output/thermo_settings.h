@@ -9,10 +9,10 @@ namespace sph {
 struct ThermoSettings {
   int every = 0;  // 0: only the first and last step of a run
   std::vector<std::string> columns{"step", "time", "dt", "atoms", "ke", "rhomin", "rhomax", "pmax"};
-  bool yaml = false;                             // thermo_modify line yaml
-  std::string formatInt, formatFloat;            // thermo_modify format int|float F
+  bool yaml = false;                                // thermo_modify line yaml
+  std::string formatInt, formatFloat;               // thermo_modify format int|float F
   std::map<std::string, std::string> formatColumn;  // thermo_modify format COLUMN F
-  bool lostIgnore = false;                       // thermo_modify lost ignore
+  bool lostIgnore = false;                          // thermo_modify lost ignore
 };
 
 // Run-time figures thermo can print: cpu (s since the run began), tps (steps/s), neigh

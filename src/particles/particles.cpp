@@ -26,9 +26,9 @@ void compact(std::vector<T>& field, const std::vector<bool>& remove) {
 // Calls f(field) for every per-particle array, so no field is forgotten.
 template <typename F>
 void forEachField(Particles& P, F&& f) {
-  f(P.id), f(P.type), f(P.groupMask), f(P.x), f(P.v), f(P.mass), f(P.rho), f(P.e), f(P.f),
-      f(P.p), f(P.drho), f(P.de), f(P.soundSpeed), f(P.pOverRho2), f(P.tensileR), f(P.vHalf),
-      f(P.rhoHalf), f(P.eHalf);
+  f(P.id), f(P.type), f(P.groupMask), f(P.x), f(P.v), f(P.mass), f(P.rho), f(P.e), f(P.f), f(P.p),
+      f(P.drho), f(P.de), f(P.soundSpeed), f(P.pOverRho2), f(P.tensileR), f(P.vHalf), f(P.rhoHalf),
+      f(P.eHalf);
 }
 }  // namespace
 
@@ -102,6 +102,8 @@ std::int64_t Particles::maxId() const {
   return m;
 }
 
-void Particles::clear() { *this = Particles(); }
+void Particles::clear() {
+  *this = Particles();
+}
 
 }  // namespace sph

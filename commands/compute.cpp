@@ -1,0 +1,50 @@
+// compute ID GROUP STYLE [ARGS...]
+#include <fmt/format.h>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "core/variables.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  args.expectCount(1, 3, -1, "ID GROUP STYLE [ARGS...]");
+  const System& system = session.system();
+  if (!isVariableName(args[1])) args.fail(1, "a compute ID of letters, digits and _");
+  if (system.findCompute(args[1])) {
+    args.failWith(1, fmt::format("compute ID '{}' is already in use; uncompute it first", args[1]));
+  }
+  if (!system.groups.bit(args[2])) args.fail(2, "an existing group (see group)");
+  const Registry& registry = session.registry();
+  const Entry* style = registry.find(EntryKind::ComputeStyle, args[3]);
+  if (!style) {
+    args.failWith(3, fmt::format("unknown compute style '{}'{}", args[3],
+                                 registry.suggestion(EntryKind::ComputeStyle, args[3])));
+  }
+  style->run(session, args.withContext("compute " + args[3]));
+}
+}  // namespace
+
+Entry computeEntry() {
+  return {EntryKind::Command,
+          "compute",
+          "define a quantity derived from the particles",
+          "compute ID GROUP STYLE [ARGS...]",
+          R"help(Defines a compute: a global number (used as c_ID in thermo_style) or one value
+per particle (used as c_ID in dumps and by compute reduce), evaluated when it is used.
+`help compute STYLE` explains a style; `uncompute ID` removes it.
+
+Arguments:
+  ID      a new compute ID (letters, digits and _)
+  GROUP   an existing group: the particles it covers (per-particle values are 0 outside)
+  STYLE   reduce, sph/rho/atom, sph/p/atom or sph/integrity/atom
+
+Examples:
+  compute rmax all reduce max rho
+  compute integ all sph/integrity/atom)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,41 @@
+// compute ID GROUP sph/integrity/atom
+#include "output/compute_sph_integrity_atom.h"
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  // `compute` checked ID, GROUP and the style.
+  args.expectCount(4, 0, 0, "no arguments after sph/integrity/atom");
+  System& system = session.system();
+  system.computes.push_back(
+      std::make_unique<ComputeSphIntegrityAtom>(args[1], args[2], *system.groups.bit(args[2])));
+}
+}  // namespace
+
+Entry computeSphIntegrityAtomEntry() {
+  return {
+      EntryKind::ComputeStyle,
+      "sph/integrity/atom",
+      "kernel sum sum_b V_b W_ab of every particle",
+      "compute ID GROUP sph/integrity/atom",
+      R"help(The kernel sum sum_b (m_b/rho_b) W_ab of each particle of GROUP (0 outside it) over the
+particles b within the kernel support, itself included, with the kernel and H of the
+current pair_style sph (which must be set when it is evaluated) and the minimum image
+across periodic boundaries. It is 1 in the bulk of a well-resolved fluid, about 0.5 at a
+flat free surface and lower at corners: a free-surface detector and a check that H
+covers enough neighbours.
+
+No arguments.
+
+Example:
+  compute integ all sph/integrity/atom
+  dump movie all vtu 100 out/f_*.vtu c_integ)help",
+      run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,144 @@
+// create_atoms TYPE box | region REGION | single X Y Z | random N SEED REGION|NULL
+//              [units box|lattice]
+#include "domain/create_atoms.h"
+
+#include <fmt/format.h>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "commands/scene_args.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+constexpr double kMaxParticles = 1e9;
+
+// The `units box|lattice` keyword after the style's words; returns whether lattice units.
+bool unitsKeyword(const Args& args, size_t first, size_t& unitsWord) {
+  bool lattice = true;
+  unitsWord = 0;
+  for (size_t i = first; i < args.size(); i += 2) {
+    args.choice(i, {"units"}, "units");
+    lattice = args.choice(i + 1, {"box", "lattice"}, "box or lattice after units") == 1;
+    unitsWord = i + 1;
+  }
+  return lattice;
+}
+
+void run(Session& session, const Args& args) {
+  args.expectCount(1, 2, -1, "TYPE box|region REGION|single X Y Z|random N SEED REGION");
+  requireBox(session, args);
+  System& s = session.system();
+  const std::int64_t type = args.positiveInteger(1, fmt::format("TYPE, from 1 to {}", s.ntypes));
+  if (type > s.ntypes) args.fail(1, fmt::format("TYPE, from 1 to {}", s.ntypes));
+  const size_t style =
+      args.choice(2, {"box", "region", "single", "random"}, "box, region, single or random");
+  const auto needLattice = [&] {
+    if (!s.lattice)
+      args.failWith(2,
+                    "expected a lattice for this style: define one with the "
+                    "lattice command first");
+  };
+  // Refuses a request that would run for ages (a tiny spacing in a big box).
+  const auto checkSize = [&](const Region* region) {
+    const double n = latticeCandidates(*s.lattice, region, s.box, s.dimension);
+    if (n > kMaxParticles) {
+      args.failWith(2, fmt::format("expected at most 1e9 lattice points to look at, got {:.3g} "
+                                   "(is the lattice spacing right?)",
+                                   n));
+    }
+  };
+  size_t unitsWord = 0;
+  std::vector<Vec3> points;
+  switch (style) {
+    case 0:  // box
+      unitsKeyword(args, 3, unitsWord);
+      needLattice();
+      checkSize(nullptr);
+      points = latticePoints(*s.lattice, nullptr, s.box, s.dimension);
+      break;
+    case 1: {  // region REGION
+      const RegionPtr region = findRegion(session, args, 3);
+      unitsKeyword(args, 4, unitsWord);
+      needLattice();
+      checkSize(region.get());
+      points = latticePoints(*s.lattice, region.get(), s.box, s.dimension);
+      break;
+    }
+    case 2: {  // single X Y Z
+      const Vec3 x(args.real(3, "X (a number)"), args.real(4, "Y (a number)"),
+                   args.real(5, "Z (a number)"));
+      const bool lattice = unitsKeyword(args, 6, unitsWord);
+      const Vec3 position = x.cwiseProduct(unitScale(session, args, lattice, unitsWord));
+      const auto p = singlePoint(position, s.box, s.dimension);
+      if (!p) {
+        args.failWith(3, fmt::format("expected a point inside the box{}, got ({}, {}, {}) m",
+                                     s.dimension == 2 ? " with z = 0" : "", position.x(),
+                                     position.y(), position.z()));
+      }
+      points = {*p};
+      break;
+    }
+    case 3: {  // random N SEED REGION|NULL
+      const std::int64_t n = args.positiveInteger(3, "N, the number of particles (1 to 1e9)");
+      if (static_cast<double>(n) > kMaxParticles) {
+        args.fail(3, "N, the number of particles (1 to 1e9)");
+      }
+      const std::int64_t seed = args.positiveInteger(4, "SEED, a positive integer");
+      RegionPtr region;
+      if (args.word(5, "a region ID or NULL") != "NULL") region = findRegion(session, args, 5);
+      unitsKeyword(args, 6, unitsWord);
+      points = randomPoints(static_cast<size_t>(n), static_cast<std::uint64_t>(seed), region.get(),
+                            s.box, s.dimension);
+      if (points.size() < static_cast<size_t>(n)) {
+        args.failWith(5, fmt::format("could place only {} of {} random particles in '{}' inside "
+                                     "the box",
+                                     points.size(), n, args[5]));
+      }
+      break;
+    }
+  }
+  Particles& P = s.particles;
+  P.clearGhosts();
+  std::int64_t id = P.maxId();
+  const double mass = s.typeMass[static_cast<size_t>(type)];
+  for (const Vec3& x : points) P.addOwned(++id, static_cast<int>(type), x, mass, 0.0);
+  session.log().message(fmt::format("Created {} atoms", points.size()));
+}
+}  // namespace
+
+Entry createAtomsEntry() {
+  return {EntryKind::Command,
+          "create_atoms",
+          "fill a region with particles",
+          "create_atoms TYPE box | region REGION | single X Y Z | random N SEED REGION|NULL "
+          "[units box|lattice]",
+          R"help(Creates particles of type TYPE (1..NTYPES), numbered on from the largest id.
+
+Styles:
+  box             a particle at every lattice point in the box
+  region REGION   a particle at every lattice point in REGION and in the box
+  single X Y Z    one particle at (X, Y, Z), which must be inside the box (z = 0 in 2D)
+  random N SEED REGION
+                  N particles at random positions in REGION (NULL: the whole box) and the
+                  box; the same SEED (a positive integer) gives the same positions anywhere
+Keyword:
+  units lattice|box
+                  for single: X Y Z in lattice units (the default, as in LAMMPS; times the
+                  unit cell) or in metres
+box and region need the lattice command first; in 2D only the z = 0 plane is filled. A
+point belongs to the box when lo <= x < hi along each axis, so a periodic box is never
+filled twice at its faces. New particles get the type's mass (0 until mass or set ...
+mass sets it), zero velocity, and density rho = 0 and energy e = 0 until set ... density
+(or a density fix) sets them.
+
+Examples:
+  create_atoms 1 box
+  create_atoms 1 region water
+  create_atoms 2 single 0.005 0.005 0 units box
+  create_atoms 1 random 100 4711 drop)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,30 @@
+// fix ID GROUP nve/sph/stationary
+#include "commands/commands.h"
+#include "commands/fix_support.h"
+#include "fixes/fix_nve_sph.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  args.expectCount(4, 0, 0, "no arguments after nve/sph/stationary");
+  const FixTarget t = fixTarget(session, args);
+  installFix(session, std::make_unique<FixNveSph>(t.id, t.group, t.groupBit, true));
+}
+}  // namespace
+
+Entry fixNveSphStationaryEntry() {
+  return {EntryKind::FixStyle,
+          "nve/sph/stationary",
+          "fixed wall particles: density evolves",
+          "fix ID GROUP nve/sph/stationary",
+          R"help(For boundary (wall) particles: their density (and energy) evolve with the same
+scheme as nve/sph, so they build up pressure and keep fluid out, but their positions and
+velocities stay as they are.
+
+Example:
+  fix walls boundary nve/sph/stationary)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,40 @@
+#pragma once
+// What the fix command and the fix styles share: the fix's ID and group from words 1 and 2,
+// and installing a fully built fix.
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "app/session.h"
+#include "fixes/fix.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+struct FixTarget {
+  std::string id;
+  std::string group;
+  std::uint32_t groupBit = 0;
+};
+
+// Words 1 and 2 of `fix ID GROUP STYLE ...` (the fix command has checked them).
+inline FixTarget fixTarget(const Session& session, const Args& args) {
+  return {args[1], args[2], *session.system().groups.bit(args[2])};
+}
+
+// Adds the fix, or replaces the fix with the same ID (which the fix command has checked is of
+// the same style), keeping its place in the order.
+inline void installFix(Session& session, std::unique_ptr<Fix> fix) {
+  for (auto& existing : session.system().fixes) {
+    if (existing->id() == fix->id()) {
+      existing = std::move(fix);
+      return;
+    }
+  }
+  session.system().fixes.push_back(std::move(fix));
+}
+
+// FX FY FZ of setforce and addforce (words 4-6): numbers, or NULL where `allowNull`.
+std::array<std::optional<double>, 3> forceComponents(const Args& args, bool allowNull);
+
+}  // namespace sph::commands

@@ -1,0 +1,92 @@
+// read_data FILE
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "io/data_file.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+// Puts x into [lo, hi) along the periodic axes; false when it is outside along another.
+bool placeInBox(Vec3& x, const Box& box, int dimension) {
+  for (int d = 0; d < std::min(dimension, 3); ++d) {
+    if (box.periodic(d)) {
+      const double L = box.hi[d] - box.lo[d];
+      x[d] -= std::floor((x[d] - box.lo[d]) / L) * L;
+      if (x[d] >= box.hi[d]) x[d] = box.lo[d];  // rounding just below lo
+    }
+  }
+  return box.inside(x, dimension);
+}
+
+void run(Session& session, const Args& args) {
+  args.expectCount(1, 1, 1, "FILE");
+  System& s = session.system();
+  if (s.box.defined) {
+    args.failWith(0, "the box exists already; read_data defines it (use clear to start again)");
+  }
+  DataFileContents data;
+  try {
+    data = readDataFile(args[1]);
+  } catch (const DataFileError& e) {
+    args.failWith(1, e.what());
+  }
+  Box box;
+  box.boundary = s.box.boundary;
+  box.lo = data.lo;
+  box.hi = data.hi;
+  box.defined = true;
+  if (s.dimension == 2 && !(box.lo.z() < 0.0 && box.hi.z() > 0.0)) {
+    args.failWith(1, fmt::format("{}: expected z bounds around 0 in 2D (zlo < 0 < zhi), got {} {}",
+                                 args[1], box.lo.z(), box.hi.z()));
+  }
+  Particles& P = data.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (s.dimension == 2 && (P.x[i].z() != 0.0 || P.v[i].z() != 0.0)) {
+      args.failWith(
+          1, fmt::format("{}: atom {} has a non-zero z or vz in a 2D scene", args[1], P.id[i]));
+    }
+    if (!placeInBox(P.x[i], box, s.dimension)) {
+      args.failWith(1, fmt::format("{}: atom {} at ({}, {}, {}) is outside the box", args[1],
+                                   P.id[i], P.x[i].x(), P.x[i].y(), P.x[i].z()));
+    }
+  }
+  s.box = box;
+  s.ntypes = data.ntypes;
+  s.typeMass = data.typeMass;
+  s.particles = std::move(data.particles);
+  session.log().message(
+      fmt::format("Read {} atoms of {} types from {}", s.particles.owned(), s.ntypes, args[1]));
+}
+}  // namespace
+
+Entry readDataEntry() {
+  return {EntryKind::Command,
+          "read_data",
+          "read the box and particles from a LAMMPS data file",
+          "read_data FILE",
+          R"help(Creates the box and the particles from a LAMMPS data file for atom_style sph (in
+place of create_box and create_atoms; the boundary and dimension commands come before it).
+
+Header: "N atoms", "T atom types", "XLO XHI xlo xhi", "YLO YHI ylo yhi", "ZLO ZHI zlo zhi"
+(missing bounds default to -0.5 0.5, as in LAMMPS). Sections:
+  Masses            TYPE MASS (kg)
+  Atoms # sph       ID TYPE RHO ESPH CV X Y Z [IX IY IZ]  (LAMMPS's sph columns; CV and
+                    image flags are ignored; a trailing "# mass M" gives that particle's own
+                    mass, as write_data writes it)
+  Velocities        ID VX VY VZ
+A particle's mass is its "# mass" if given, else its type's Masses value, else 0. Positions
+outside the box are wrapped along periodic axes and an error along the others; in 2D z
+and vz must be 0. Comments and blank lines are allowed anywhere; errors name the line.
+
+Example:
+  read_data dambreak.data)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,39 @@
+// region ID intersect N ID1 ID2 ... [side in|out]
+#include "domain/region_intersect.h"
+
+#include <memory>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "commands/scene_args.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  const std::int64_t n = args.integer(3, "N, the number of regions (>= 2)");
+  if (n < 2 || n > 1000) args.fail(3, "N, the number of regions (>= 2)");
+  IntersectParams p;
+  for (std::int64_t k = 0; k < n; ++k) p.members.push_back(findRegion(session, args, 4 + k));
+  p.sideIn = regionOptions(args, 4 + static_cast<size_t>(n)).sideIn;
+  session.system().regions[args[1]] = std::make_shared<IntersectRegion>(std::move(p));
+}
+}  // namespace
+
+Entry regionIntersectEntry() {
+  return {EntryKind::RegionStyle,
+          "intersect",
+          "the intersection of regions",
+          "region ID intersect N ID1 ID2 ... [side in|out]",
+          R"help(The points in every one of the N (>= 2) regions ID1 ID2 ..., each with its own
+side. It holds the regions as they are now: redefining one later does not change it.
+`units` is accepted and has no effect. For fix wall/region/sph its surfaces are the parts
+of the members' surfaces inside all the other members.
+
+Example:
+  region channel intersect 2 box notpost)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,39 @@
+// region ID union N ID1 ID2 ... [side in|out]
+#include "domain/region_union.h"
+
+#include <memory>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "commands/scene_args.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  const std::int64_t n = args.integer(3, "N, the number of regions (>= 2)");
+  if (n < 2 || n > 1000) args.fail(3, "N, the number of regions (>= 2)");
+  UnionParams p;
+  for (std::int64_t k = 0; k < n; ++k) p.members.push_back(findRegion(session, args, 4 + k));
+  p.sideIn = regionOptions(args, 4 + static_cast<size_t>(n)).sideIn;
+  session.system().regions[args[1]] = std::make_shared<UnionRegion>(std::move(p));
+}
+}  // namespace
+
+Entry regionUnionEntry() {
+  return {EntryKind::RegionStyle,
+          "union",
+          "the union of regions",
+          "region ID union N ID1 ID2 ... [side in|out]",
+          R"help(The points in any of the N (>= 2) regions ID1 ID2 ..., each with its own side.
+The union holds the regions as they are now: redefining one later does not change it.
+`units` is accepted and has no effect (the members have their own). For fix
+wall/region/sph its surfaces are the members' surfaces not buried in another member.
+
+Example:
+  region walls union 3 left right floor)help",
+          run};
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,61 @@
+// run N [upto] [every M "CMD" ...]
+#include "run/run.h"
+
+#include <fmt/format.h>
+
+#include "app/session.h"
+#include "commands/commands.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+namespace {
+void run(Session& session, const Args& args) {
+  args.expectCount(1, 1, -1, "N [upto] [every M \"CMD\" ...]");
+  RunParams params;
+  params.steps = args.nonNegativeInteger(1, "N, a number of steps (>= 0)");
+  size_t i = 2;
+  if (i < args.size() && args[i] == "upto") {
+    const std::int64_t now = session.system().step;
+    if (params.steps < now) {
+      args.fail(1, fmt::format("a step at or after the current step {} with upto", now));
+    }
+    params.steps -= now;
+    ++i;
+  }
+  if (i < args.size()) {
+    args.choice(i, {"every"}, "upto or every");
+    params.every = args.positiveInteger(i + 1, "M after every, a positive number of steps");
+    for (i += 2; i < args.size(); ++i) {
+      if (args[i] != "NULL") params.commands.push_back(args[i]);
+    }
+  }
+  runSteps(session, params);
+}
+}  // namespace
+
+Entry runEntry() {
+  return {EntryKind::Command,
+          "run",
+          "advance the simulation",
+          "run N [upto] [every M \"CMD\" ...]",
+          R"help(Advances N time steps (with upto: until step N). Thermo output follows thermo and
+thermo_style; dumps are written at their steps; on a terminal a progress line shows the
+percentage, steps/s and the time left (never in the log or in piped output). The run ends
+with a summary: loop time, steps/s, particle-steps/s and neighbour-list builds.
+
+With every M, the run is split into chunks of M steps and each quoted command runs after
+each chunk (NULL for none), as in LAMMPS.
+
+A run that goes wrong (non-finite values, a Tait density outside [0.5, 2] rho0, a particle
+leaving a fixed boundary, a time step above the stability limit) stops with an error naming
+the step, the particle and the quantity, and keeps the state of the last good step.
+
+Examples:
+  run 1000
+  run 20000 upto
+  run 10000 every 1000 "print 'step $(step): t = $(time)'")help",
+          run};
+}
+
+}  // namespace sph::commands

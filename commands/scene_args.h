@@ -1,0 +1,171 @@
+#pragma once
+// Word helpers shared by the scene commands (region and its styles, create_box, create_atoms,
+// delete_atoms, mass, set, group, velocity, pair_coeff): type ranges, look-ups of regions and
+// groups, the region keywords, lattice scaling and per-particle values (a number or v_NAME).
+// Every helper throws the usual InputError pointing at the offending word.
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "app/session.h"
+#include "core/expression.h"
+#include "core/parse_number.h"
+#include "shell/args.h"
+
+namespace sph::commands {
+
+// An inclusive range of integers lo..hi.
+struct IntRange {
+  std::int64_t lo = 0, hi = 0;
+  bool contains(std::int64_t v) const { return v >= lo && v <= hi; }
+};
+
+// An integer or range as LAMMPS writes them: "2", "*", "*3", "2*", "2*3"; an open end is
+// `min` or `max`, and the range must lie within min..max.
+inline IntRange intRange(const Args& args, size_t i, std::int64_t min, std::int64_t max,
+                         std::string_view what) {
+  const std::string& w = args.word(i, what);
+  const size_t star = w.find('*');
+  IntRange r;
+  if (star == std::string::npos) {
+    const auto v = parseInteger(w);
+    if (!v) args.fail(i, what);
+    r = {*v, *v};
+  } else {
+    const std::string lo = w.substr(0, star), hi = w.substr(star + 1);
+    const auto l = lo.empty() ? std::optional<std::int64_t>(min) : parseInteger(lo);
+    const auto h = hi.empty() ? std::optional<std::int64_t>(max) : parseInteger(hi);
+    if (!l || !h || w.find('*', star + 1) != std::string::npos) args.fail(i, what);
+    r = {*l, *h};
+  }
+  if (r.lo < min || r.hi > max || r.lo > r.hi) args.fail(i, what);
+  return r;
+}
+
+// A type or range of types within 1..ntypes.
+inline IntRange typeRange(const Args& args, size_t i, int ntypes) {
+  return intRange(args, i, 1, ntypes,
+                  fmt::format("a type from 1 to {} or a range (*, 2*, *3, 1*2)", ntypes));
+}
+
+// Fails unless the simulation box exists (create_box or read_data).
+inline void requireBox(const Session& session, const Args& args) {
+  if (!session.system().box.defined) {
+    args.failWith(0, "no simulation box yet; use create_box or read_data first");
+  }
+}
+
+// The region named by word i.
+inline RegionPtr findRegion(const Session& session, const Args& args, size_t i) {
+  const auto& regions = session.system().regions;
+  const auto it = regions.find(args.word(i, "a region ID"));
+  if (it == regions.end()) args.fail(i, "an existing region ID");
+  return it->second;
+}
+
+// The mask bit of the group named by word i.
+inline std::uint32_t findGroup(const Session& session, const Args& args, size_t i) {
+  const auto bit = session.system().groups.bit(args.word(i, "a group ID"));
+  if (!bit) args.fail(i, "an existing group ID");
+  return *bit;
+}
+
+// True for an ID of letters, digits and underscores (regions, groups).
+inline bool isIdentifier(std::string_view id) {
+  if (id.empty()) return false;
+  for (char c : id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+// Metres per unit along x, y, z for `units box` (1) or `units lattice` (the lattice's unit
+// cell); `unitsWord` is the word to blame when lattice units have no lattice (0: the command).
+inline Vec3 unitScale(const Session& session, const Args& args, bool latticeUnits,
+                      size_t unitsWord) {
+  if (!latticeUnits) return Vec3::Ones();
+  const auto& lattice = session.system().lattice;
+  if (!lattice) {
+    args.failWith(unitsWord,
+                  "expected a lattice for units lattice (the default): define one with "
+                  "the lattice command first, or add units box");
+  }
+  return lattice->cellSize();
+}
+
+// The keywords after a region's arguments: `units box|lattice` and `side in|out`.
+struct RegionOptions {
+  bool latticeUnits = true;  // LAMMPS's default
+  bool sideIn = true;
+  size_t unitsWord = 0;  // the word to blame when lattice units have no lattice
+};
+
+inline RegionOptions regionOptions(const Args& args, size_t first) {
+  RegionOptions o;
+  o.unitsWord = first < args.size() ? first : 0;
+  for (size_t i = first; i < args.size(); i += 2) {
+    const size_t keyword = args.choice(i, {"units", "side"}, "units or side");
+    if (keyword == 0) {
+      o.latticeUnits = args.choice(i + 1, {"box", "lattice"}, "box or lattice after units") == 1;
+      o.unitsWord = i + 1;
+    } else {
+      o.sideIn = args.choice(i + 1, {"in", "out"}, "in or out after side") == 0;
+    }
+  }
+  return o;
+}
+
+// A region bound: a number, or INF / -INF for an unbounded side. As in LAMMPS, the sign of
+// INF does not matter: it means -infinity for a lower bound and +infinity for an upper one.
+inline double bound(const Args& args, size_t i, bool lower, std::string_view what) {
+  const std::string& w = args.word(i, what);
+  if (w == "INF" || w == "-INF" || w == "+INF") {
+    return lower ? -std::numeric_limits<double>::infinity()
+                 : std::numeric_limits<double>::infinity();
+  }
+  return args.real(i, what);
+}
+
+// A value given per particle: a number, or v_NAME of a variable (an atom-style one is
+// evaluated for each particle, an equal-style one once per particle too).
+struct ParticleValue {
+  double constant = 0.0;
+  std::string variable;  // non-empty: v_NAME
+  size_t word = 0;
+
+  bool isVariable() const { return !variable.empty(); }
+  // The value for owned particle i; an evaluation error blames the word.
+  double at(Session& session, const Args& args, size_t i) const {
+    if (!isVariable()) return constant;
+    try {
+      return session.expressionHost().variableAt(variable, i);
+    } catch (const ExpressionError& e) {
+      args.failWith(word, fmt::format("v_{} for particle {}: {}", variable,
+                                      session.system().particles.id[i], e.what()));
+    }
+  }
+};
+
+inline ParticleValue particleValue(const Session& session, const Args& args, size_t i,
+                                   std::string_view what) {
+  const std::string& w = args.word(i, what);
+  ParticleValue v;
+  v.word = i;
+  if (w.rfind("v_", 0) == 0) {
+    v.variable = w.substr(2);
+    if (!session.variables().find(v.variable)) {
+      args.failWith(i,
+                    fmt::format("expected {}, got '{}' (no variable '{}')", what, w, v.variable));
+    }
+    return v;
+  }
+  v.constant = args.real(i, what);
+  return v;
+}
+
+}  // namespace sph::commands

@@ -1,0 +1,52 @@
+#include "fixes/fix_forces.h"
+
+#include <fmt/format.h>
+
+#include "run/run_context.h"
+
+namespace sph {
+
+std::string FixGravity::describe() const {
+  return fmt::format("gravity g = ({}, {}, {}) m/s^2", g_.x(), g_.y(), g_.z());
+}
+
+void FixGravity::postForce(RunContext& context) {
+  Particles& P = context.system.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.groupMask[i] & groupBit()) P.f[i] += P.mass[i] * g_;
+  }
+}
+
+std::string FixSetAddForce::describe() const {
+  const auto text = [](const std::optional<double>& c) {
+    return c ? fmt::format("{}", *c) : std::string("NULL");
+  };
+  return fmt::format("{} {} {} {} N", style(), text(components_[0]), text(components_[1]),
+                     text(components_[2]));
+}
+
+void FixSetAddForce::postForce(RunContext& context) {
+  Particles& P = context.system.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (!(P.groupMask[i] & groupBit())) continue;
+    for (int d = 0; d < 3; ++d) {
+      if (!components_[d]) continue;
+      if (set_) {
+        P.f[i][d] = *components_[d];
+      } else {
+        P.f[i][d] += *components_[d];
+      }
+    }
+  }
+}
+
+void FixEnforce2d::postForce(RunContext& context) {
+  Particles& P = context.system.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (!(P.groupMask[i] & groupBit())) continue;
+    P.f[i].z() = 0.0;
+    P.v[i].z() = 0.0;
+  }
+}
+
+}  // namespace sph

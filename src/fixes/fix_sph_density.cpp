@@ -1,0 +1,38 @@
+#include "fixes/fix_sph_density.h"
+
+#include <fmt/format.h>
+
+#include "run/run_context.h"
+#include "sph/force_loop.h"
+
+namespace sph {
+
+void FixSphDensityContinuity::contribute(PhysicsConfig& config) const {
+  config.continuity = true;
+}
+
+std::string FixSphDensityKernelSum::describe() const {
+  return kind_ == Kind::Summation ? fmt::format("sph/density/summation every {}", every_)
+                                  : fmt::format("sph/density/corr shepard every {}", every_);
+}
+
+void FixSphDensityKernelSum::updateDensity(RunContext& context) {
+  if (context.system.step % every_ != 0) return;
+  Particles& P = context.system.particles;
+  if (kind_ == Kind::Summation) {
+    summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
+  } else {
+    shepardDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
+  }
+  P.refreshGhosts();
+}
+
+std::string FixSphDensityDiffusion::describe() const {
+  return fmt::format("sph/density/diffusion delta = {}", delta_);
+}
+
+void FixSphDensityDiffusion::contribute(PhysicsConfig& config) const {
+  config.diffusionDelta = delta_;
+}
+
+}  // namespace sph

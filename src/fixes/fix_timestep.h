@@ -1,0 +1,45 @@
+#pragma once
+#include <optional>
+
+#include "fixes/fix.h"
+
+namespace sph {
+
+// fix dt/sph CFL [max DTMAX]: sets the next step's Δt to the stable step of the current
+// state (timestep_limit.h) with the acoustic and force conditions scaled by CFL, capped at
+// DTMAX.
+class FixDtSph : public Fix {
+ public:
+  FixDtSph(std::string id, std::string group, std::uint32_t bit, double cfl,
+           std::optional<double> dtMax)
+      : Fix(std::move(id), std::move(group), bit), cfl_(cfl), dtMax_(dtMax) {}
+  std::string style() const override { return "dt/sph"; }
+  std::string describe() const override;
+  void setup(RunContext& context) override { endOfStep(context); }
+  void endOfStep(RunContext& context) override;
+
+ private:
+  double cfl_;
+  std::optional<double> dtMax_;
+};
+
+// fix check/timestep/sph N FRACTION: every N steps compares Δt with the stability limit
+// (CFL = 1): a warning above FRACTION of it, an error above it.
+class FixCheckTimestepSph : public Fix {
+ public:
+  FixCheckTimestepSph(std::string id, std::string group, std::uint32_t bit, int every,
+                      double fraction)
+      : Fix(std::move(id), std::move(group), bit), every_(every), fraction_(fraction) {}
+  std::string style() const override { return "check/timestep/sph"; }
+  std::string describe() const override;
+  void setup(RunContext& context) override { check(context); }
+  void endOfStep(RunContext& context) override;
+
+ private:
+  void check(RunContext& context);
+  int every_;
+  double fraction_;
+  bool warned_ = false;
+};
+
+}  // namespace sph

@@ -1,0 +1,22 @@
+#pragma once
+#include <cstddef>
+
+#include "app/system.h"
+
+namespace sph {
+
+// The stable time step of the current state (Monaghan 1992 §10.3, Morris et al. 1997 eq. 10):
+//   acoustic  h / max_a (c_a + |v_a|)   with c_a the larger of the EOS sound speed and artVisc's
+//   CAB force     sqrt(h / max_a |f_a/m_a|) viscous   h² / ν                    (laminarVisc only;
+//   the factor 1/8 goes with CFL)
+// Each with the particle that sets it, for messages.
+struct TimestepLimit {
+  double acoustic = 0.0, force = 0.0, viscous = 0.0;
+  std::size_t acousticParticle = 0, forceParticle = 0;
+  // The smallest of the three, scaled: acoustic and force by cfl, viscous by 0.125.
+  double stable(double cfl) const;
+};
+
+TimestepLimit timestepLimit(const System& system);
+
+}  // namespace sph

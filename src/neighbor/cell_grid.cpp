@@ -1,0 +1,49 @@
+#include "neighbor/cell_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, double cellSize) {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (n > 0) lo = hi = x[0];
+  for (size_t i = 1; i < n; ++i) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]);
+  double cell = cellSize;
+  const auto countCells = [&](double c) {
+    double total = 1.0;
+    for (int d = 0; d < dimension; ++d) total *= std::floor((hi[d] - lo[d]) / c) + 1.0;
+    return total;
+  };
+  // At most ~4 cells per point (plus a floor for tiny systems).
+  while (countCells(cell) > 4.0 * static_cast<double>(n) + 64.0) cell *= 2.0;
+  lo_ = lo;
+  invCell_ = 1.0 / cell;
+  dims_ = {1, 1, 1};
+  for (int d = 0; d < dimension; ++d) {
+    dims_[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * invCell_)) + 1;
+  }
+  const size_t cells = static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2];
+  cellIndex_.resize(n);
+  start_.assign(cells + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const auto c = cellOf(x[i]);
+    cellIndex_[i] = static_cast<std::uint32_t>(index(c[0], c[1], c[2]));
+    ++start_[cellIndex_[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  order_.resize(n);
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (size_t i = 0; i < n; ++i) order_[fill[cellIndex_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+std::array<int, 3> CellGrid::cellOf(const Vec3& p) const {
+  std::array<int, 3> c{0, 0, 0};
+  for (int d = 0; d < 3; ++d) {
+    if (dims_[d] == 1) continue;
+    c[d] = std::clamp(static_cast<int>((p[d] - lo_[d]) * invCell_), 0, dims_[d] - 1);
+  }
+  return c;
+}
+
+}  // namespace sph

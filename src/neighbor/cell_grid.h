@@ -1,0 +1,35 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "particles/particles.h"
+
+namespace sph {
+
+// A uniform grid of cells at least `cellSize` wide over the bounding box of some points,
+// with the points sorted by cell (counting sort): the points of cell c are
+// order[start[c]] .. order[start[c+1]-1].
+class CellGrid {
+ public:
+  // Bins points [0, n) of x. The grid is coarsened if it would have far more cells than
+  // points (a particle far away must not exhaust memory).
+  void build(const std::vector<Vec3>& x, size_t n, int dimension, double cellSize);
+
+  std::array<int, 3> cellOf(const Vec3& p) const;
+  std::int64_t index(int cx, int cy, int cz) const {
+    return (static_cast<std::int64_t>(cz) * dims_[1] + cy) * dims_[0] + cx;
+  }
+  const std::array<int, 3>& dims() const { return dims_; }
+  const std::vector<std::uint32_t>& start() const { return start_; }
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<std::uint32_t>& cellIndex() const { return cellIndex_; }  // per point
+
+ private:
+  Vec3 lo_ = Vec3::Zero();
+  double invCell_ = 1.0;
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<std::uint32_t> start_, order_, cellIndex_;
+};
+
+}  // namespace sph

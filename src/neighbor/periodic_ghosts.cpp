@@ -1,0 +1,45 @@
+#include "neighbor/periodic_ghosts.h"
+
+#include <cmath>
+
+namespace sph {
+
+void wrapPeriodic(Particles& particles, const Box& box, int dimension) {
+  const Vec3 length = box.length();
+  for (size_t i = 0; i < particles.owned(); ++i) {
+    for (int d = 0; d < dimension; ++d) {
+      if (!box.periodic(d)) continue;
+      double& x = particles.x[i][d];
+      if (x < box.lo[d] || x >= box.hi[d]) {
+        x -= std::floor((x - box.lo[d]) / length[d]) * length[d];
+        if (x >= box.hi[d]) x = box.lo[d];  // rounding at the upper face
+      }
+    }
+  }
+}
+
+void createPeriodicGhosts(Particles& particles, const Box& box, int dimension, double cutoff) {
+  particles.clearGhosts();
+  const Vec3 length = box.length();
+  for (int d = 0; d < dimension; ++d) {
+    if (!box.periodic(d)) continue;
+    const size_t n = particles.size();  // owned and the ghosts of earlier directions
+    for (size_t i = 0; i < n; ++i) {
+      const bool ghost = i >= particles.owned();
+      const std::uint32_t source =
+          ghost ? particles.ghostSource[i - particles.owned()] : static_cast<std::uint32_t>(i);
+      const Vec3 base = ghost ? particles.ghostShift[i - particles.owned()] : Vec3::Zero();
+      const double x = particles.x[i][d];
+      Vec3 shift = base;
+      if (x < box.lo[d] + cutoff) {
+        shift[d] += length[d];
+        particles.addGhost(source, shift);
+      } else if (x >= box.hi[d] - cutoff) {
+        shift[d] -= length[d];
+        particles.addGhost(source, shift);
+      }
+    }
+  }
+}
+
+}  // namespace sph

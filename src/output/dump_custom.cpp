@@ -1,0 +1,110 @@
+#include "output/dump_custom.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "app/system.h"
+#include "core/error.h"
+#include "output/vtu_writer.h"
+
+namespace sph {
+
+namespace {
+// LAMMPS's letters for one direction: pp, ff or ss.
+std::string boundaryLetters(BoundaryKind kind) {
+  switch (kind) {
+    case BoundaryKind::Periodic:
+      return "pp";
+    case BoundaryKind::Fixed:
+      return "ff";
+    case BoundaryKind::Shrink:
+      return "ss";
+  }
+  return "pp";
+}
+
+std::string valueText(double value, bool integer) {
+  if (integer) return fmt::format("{}", static_cast<long long>(std::llround(value)));
+  return fmt::format("{}", value);
+}
+}  // namespace
+
+std::string dumpCustomSnapshot(const System& system, std::uint32_t groupBit,
+                               const std::vector<OutputField>& fields) {
+  const Particles& P = system.particles;
+  std::vector<size_t> selected;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.groupMask[i] & groupBit) selected.push_back(i);
+  }
+  std::vector<std::vector<double>> columns;
+  for (const OutputField& f : fields) columns.push_back(outputValues(system, f));
+
+  const Box& box = system.box;
+  std::string out =
+      fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n", system.step, selected.size());
+  out += fmt::format("ITEM: BOX BOUNDS {} {} {}\n", boundaryLetters(box.boundary[0]),
+                     boundaryLetters(box.boundary[1]), boundaryLetters(box.boundary[2]));
+  for (int d = 0; d < 3; ++d) out += fmt::format("{:<1.16e} {:<1.16e}\n", box.lo[d], box.hi[d]);
+  out += "ITEM: ATOMS";
+  for (const OutputField& f : fields) out += " " + f.name;
+  out += "\n";
+  for (size_t i : selected) {
+    for (size_t k = 0; k < fields.size(); ++k) {
+      out += (k ? " " : "") + valueText(columns[k][i], fields[k].integer());
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+DumpCustom::DumpCustom(std::string id, std::string group, std::uint32_t groupBit, int every,
+                       DumpCustomParams params)
+    : Dump(std::move(id), std::move(group), groupBit, every),
+      params_(std::move(params)),
+      label_("dump " + this->id()) {}
+
+std::string DumpCustom::describe() const {
+  std::string names;
+  for (const OutputField& f : params_.fields) names += " " + f.name;
+  return fmt::format("custom every {} steps to {}, columns{}", every(), params_.file, names);
+}
+
+bool DumpCustom::usesCompute(const std::string& computeId) const {
+  for (const OutputField& f : params_.fields) {
+    if (!f.field && f.computeId == computeId) return true;
+  }
+  return false;
+}
+
+void DumpCustom::write(const System& system) {
+  const bool perStep = params_.file.find('*') != std::string::npos;
+  const std::string file = vtuStepFile(params_.file, system.step);
+  try {
+    const std::string text = dumpCustomSnapshot(system, groupBit(), params_.fields);
+    const std::filesystem::path path(file);
+    if (path.has_parent_path()) {
+      std::error_code ec;
+      std::filesystem::create_directories(path.parent_path(), ec);
+      if (ec) {
+        throw RunError(fmt::format("cannot write '{}': cannot create folder '{}': {}", file,
+                                   path.parent_path().string(), ec.message()));
+      }
+    }
+    const bool append = !perStep && written_;
+    std::ofstream out(file, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
+    if (!out) throw RunError(fmt::format("cannot write '{}': {}", file, std::strerror(errno)));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) throw RunError(fmt::format("cannot write '{}': {}", file, std::strerror(errno)));
+    written_ = true;
+  } catch (const RunError& e) {
+    throw RunError(fmt::format("{}: {}", label_, e.what()));
+  }
+}
+
+}  // namespace sph

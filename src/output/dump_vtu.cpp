@@ -1,0 +1,85 @@
+#include "output/dump_vtu.h"
+
+#include <fmt/format.h>
+
+#include "app/system.h"
+#include "core/error.h"
+
+namespace sph {
+
+std::vector<OutputField> defaultVtuFields() {
+  std::vector<OutputField> out;
+  for (const char* name : {"id", "type", "mass", "velocity", "rho", "p"}) {
+    out.push_back(particleOutputField(*findParticleField(name)));
+  }
+  return out;
+}
+
+DumpVtu::DumpVtu(std::string id, std::string group, std::uint32_t groupBit, int every,
+                 DumpVtuParams params)
+    : Dump(std::move(id), std::move(group), groupBit, every),
+      params_(std::move(params)),
+      fields_(defaultVtuFields()),
+      label_("dump " + this->id()) {
+  for (const OutputField& f : params_.fields) {
+    bool present = false;
+    for (const OutputField& g : fields_) present = present || g.name == f.name;
+    if (!present) fields_.push_back(f);
+  }
+  if (params_.collection) collection_.emplace(vtuCollectionBase(params_.file));
+}
+
+std::string DumpVtu::describe() const {
+  std::string names;
+  for (const OutputField& f : fields_) names += " " + f.name;
+  return fmt::format("vtu every {} steps to {}{}, arrays{}", every(), params_.file,
+                     collection_ ? " (collection " + collection_->pvdPath() + ")" : "", names);
+}
+
+bool DumpVtu::usesCompute(const std::string& computeId) const {
+  for (const OutputField& f : fields_) {
+    if (!f.field && f.computeId == computeId) return true;
+  }
+  return false;
+}
+
+VtuSnapshot vtuSnapshot(const System& system, std::uint32_t groupBit,
+                        const std::vector<OutputField>& fields) {
+  const Particles& P = system.particles;
+  std::vector<size_t> selected;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.groupMask[i] & groupBit) selected.push_back(i);
+  }
+  VtuSnapshot s;
+  s.time = system.time;
+  s.points.reserve(selected.size());
+  for (size_t i : selected) s.points.push_back(P.x[i]);
+  const bool everyone = selected.size() == P.owned();
+  for (const OutputField& f : fields) {
+    std::vector<double> all = outputValues(system, f);
+    const auto nc = static_cast<size_t>(f.components());
+    VtuArray a{f.name, f.components(), f.integer(), {}};
+    if (everyone) {
+      a.values = std::move(all);
+    } else {
+      a.values.reserve(selected.size() * nc);
+      for (size_t i : selected) {
+        for (size_t c = 0; c < nc; ++c) a.values.push_back(all[i * nc + c]);
+      }
+    }
+    s.arrays.push_back(std::move(a));
+  }
+  return s;
+}
+
+void DumpVtu::write(const System& system) {
+  try {
+    const std::string file = vtuStepFile(params_.file, system.step);
+    writeVtu(file, vtuSnapshot(system, groupBit(), fields_));
+    if (collection_) collection_->add(file, system.time);
+  } catch (const RunError& e) {
+    throw RunError(fmt::format("{}: {}", label_, e.what()));
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,128 @@
+#include "output/particle_fields.h"
+
+#include <fmt/format.h>
+
+#include "app/system.h"
+#include "core/error.h"
+
+namespace sph {
+
+namespace {
+using P = Particles;
+
+// A scalar field stored in the member array `Member`.
+template <auto Member>
+ParticleFieldInfo scalarField(std::string_view name, bool canonical) {
+  return {name,
+          1,
+          false,
+          canonical,
+          [](const P& p, size_t i, int) { return (p.*Member)[i]; },
+          [](P& p, size_t i, int, double v) { (p.*Member)[i] = v; }};
+}
+
+// Component C of the vector member array `Member`.
+template <auto Member, int C>
+ParticleFieldInfo componentField(std::string_view name) {
+  return {name,
+          1,
+          false,
+          false,
+          [](const P& p, size_t i, int) { return (p.*Member)[i][C]; },
+          [](P& p, size_t i, int, double v) { (p.*Member)[i][C] = v; }};
+}
+
+// The whole vector member array `Member`, 3 components.
+template <auto Member>
+ParticleFieldInfo vectorField(std::string_view name) {
+  return {name,
+          3,
+          false,
+          true,
+          [](const P& p, size_t i, int c) { return (p.*Member)[i][c]; },
+          [](P& p, size_t i, int c, double v) { (p.*Member)[i][c] = v; }};
+}
+
+const std::vector<ParticleFieldInfo> kFields = {
+    {"id", 1, true, true, [](const P& p, size_t i, int) { return static_cast<double>(p.id[i]); },
+     [](P& p, size_t i, int, double v) { p.id[i] = static_cast<std::int64_t>(v); }},
+    {"type", 1, true, true,
+     [](const P& p, size_t i, int) { return static_cast<double>(p.type[i]); },
+     [](P& p, size_t i, int, double v) { p.type[i] = static_cast<int>(v); }},
+    scalarField<&P::mass>("mass", true),
+    componentField<&P::x, 0>("x"),
+    componentField<&P::x, 1>("y"),
+    componentField<&P::x, 2>("z"),
+    vectorField<&P::x>("position"),
+    componentField<&P::v, 0>("vx"),
+    componentField<&P::v, 1>("vy"),
+    componentField<&P::v, 2>("vz"),
+    vectorField<&P::v>("velocity"),
+    componentField<&P::f, 0>("fx"),
+    componentField<&P::f, 1>("fy"),
+    componentField<&P::f, 2>("fz"),
+    vectorField<&P::f>("force"),
+    scalarField<&P::rho>("rho", true),
+    scalarField<&P::p>("p", true),
+    scalarField<&P::e>("e", true),
+    scalarField<&P::drho>("drho", true),
+    scalarField<&P::soundSpeed>("soundSpeed", true),
+    scalarField<&P::soundSpeed>("c", false),
+};
+}  // namespace
+
+const std::vector<ParticleFieldInfo>& particleFields() {
+  return kFields;
+}
+
+const ParticleFieldInfo* findParticleField(std::string_view name) {
+  for (const auto& f : kFields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+std::string scalarParticleFieldNames() {
+  std::string out;
+  for (const auto& f : kFields) {
+    if (f.components == 1) out += (out.empty() ? "" : " ") + std::string(f.name);
+  }
+  return out;
+}
+
+OutputField particleOutputField(const ParticleFieldInfo& field) {
+  return OutputField{std::string(field.name), &field, ""};
+}
+
+OutputField computeOutputField(const std::string& computeId) {
+  return OutputField{"c_" + computeId, nullptr, computeId};
+}
+
+std::vector<double> outputValues(const System& system, const OutputField& field) {
+  const Particles& particles = system.particles;
+  const size_t n = particles.owned();
+  if (field.field) {
+    const int nc = field.field->components;
+    std::vector<double> out(n * static_cast<size_t>(nc));
+    for (size_t i = 0; i < n; ++i) {
+      for (int c = 0; c < nc; ++c) out[i * nc + c] = field.field->get(particles, i, c);
+    }
+    return out;
+  }
+  const Compute* compute = system.findCompute(field.computeId);
+  if (!compute) {
+    throw RunError(fmt::format("{}: compute '{}' no longer exists", field.name, field.computeId));
+  }
+  if (!compute->perParticle()) {
+    throw RunError(fmt::format("{}: compute '{}' gives one number, not one per particle",
+                               field.name, field.computeId));
+  }
+  std::vector<double> out = compute->values(system);
+  if (out.size() != n) {
+    throw RunError(fmt::format("{}: compute '{}' gave {} values for {} particles", field.name,
+                               field.computeId, out.size(), n));
+  }
+  return out;
+}
+
+}  // namespace sph

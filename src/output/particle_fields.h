@@ -1,0 +1,52 @@
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "particles/particles.h"
+
+namespace sph {
+
+struct System;
+
+// One per-particle quantity as output sees it: VTU arrays, dump custom columns and restart
+// files all iterate the same list. A field has 1 or 3 components; vector fields ("position",
+// "velocity", "force") also appear component by component ("x", "vx", "fx", ...).
+struct ParticleFieldInfo {
+  std::string_view name;
+  int components = 1;
+  bool integer = false;    // id and type: written as integers
+  bool canonical = false;  // part of the minimal list that covers all storage once
+  // Component c (0-based) of particle i.
+  double (*get)(const Particles& particles, size_t i, int c) = nullptr;
+  // Sets component c of particle i (for readers such as restart).
+  void (*set)(Particles& particles, size_t i, int c, double value) = nullptr;
+};
+
+// Every field, in a fixed order: id type mass x y z position vx vy vz velocity fx fy fz force
+// rho p e drho soundSpeed c.
+const std::vector<ParticleFieldInfo>& particleFields();
+// The field called `name`, or nullptr.
+const ParticleFieldInfo* findParticleField(std::string_view name);
+// The names of the one-component fields, space separated (for help and error texts).
+std::string scalarParticleFieldNames();
+
+// What a dump writes for one name: a particle field, or the per-particle values of compute
+// `computeId` (the user wrote c_ID).
+struct OutputField {
+  std::string name;  // as written in the file: "velocity", "rho", "c_integrity"
+  const ParticleFieldInfo* field = nullptr;  // null for a compute
+  std::string computeId;
+  int components() const { return field ? field->components : 1; }
+  bool integer() const { return field && field->integer; }
+};
+
+OutputField particleOutputField(const ParticleFieldInfo& field);
+OutputField computeOutputField(const std::string& computeId);
+
+// The values of `field` for every owned particle, components interleaved
+// (size owned() * components()). Throws RunError when a compute no longer exists or gives the
+// wrong number of values.
+std::vector<double> outputValues(const System& system, const OutputField& field);
+
+}  // namespace sph

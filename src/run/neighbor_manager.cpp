@@ -1,0 +1,67 @@
+#include "run/neighbor_manager.h"
+
+#include <algorithm>
+
+#include "neighbor/cell_grid.h"
+#include "neighbor/periodic_ghosts.h"
+
+namespace sph {
+
+namespace {
+// Shrink-wrapped directions: the box follows the particles (with a small margin so that the
+// particle at the top is inside the half-open box).
+void shrinkWrap(System& system) {
+  Box& box = system.box;
+  const Particles& P = system.particles;
+  for (int d = 0; d < system.dimension; ++d) {
+    if (box.boundary[d] != BoundaryKind::Shrink || P.owned() == 0) continue;
+    double lo = P.x[0][d], hi = lo;
+    for (size_t i = 1; i < P.owned(); ++i)
+      lo = std::min(lo, P.x[i][d]), hi = std::max(hi, P.x[i][d]);
+    const double margin = 1e-9 * std::max(1.0, hi - lo);
+    box.lo[d] = lo - margin;
+    box.hi[d] = hi + margin;
+  }
+}
+}  // namespace
+
+void NeighborManager::rebuild(System& system) {
+  Particles& P = system.particles;
+  const double cutoff = support_ + skin_;
+  P.clearGhosts();
+  wrapPeriodic(P, system.box, system.dimension);
+  shrinkWrap(system);
+  // Reorder owned particles by cell so that neighbours are close in memory.
+  CellGrid grid;
+  grid.build(P.x, P.owned(), system.dimension, cutoff);
+  P.permuteOwned(grid.order());
+  createPeriodicGhosts(P, system.box, system.dimension, cutoff);
+  list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
+  positionsAtBuild_.assign(P.x.begin(), P.x.begin() + static_cast<std::ptrdiff_t>(P.owned()));
+  stepOfBuild_ = system.step;
+  ++builds_;
+}
+
+bool NeighborManager::due(const System& system) const {
+  const NeighborSettings& s = system.neighbor;
+  const std::int64_t since = system.step - stepOfBuild_;
+  if (since < s.delay || since % std::max(1, s.every) != 0) return false;
+  if (!s.check) return true;
+  const Particles& P = system.particles;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if ((P.x[i] - positionsAtBuild_[i]).squaredNorm() > limit2) return true;
+  }
+  return false;
+}
+
+bool NeighborManager::update(System& system, bool force) {
+  if (force || due(system)) {
+    rebuild(system);
+    return true;
+  }
+  system.particles.refreshGhosts();
+  return false;
+}
+
+}  // namespace sph

@@ -1,0 +1,190 @@
+#include "run/run.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <chrono>
+
+#include "app/session.h"
+#include "core/error.h"
+#include "output/thermo.h"
+#include "run/neighbor_manager.h"
+#include "run/run_checks.h"
+#include "run/run_context.h"
+#include "shell/interpreter.h"
+#include "sph/force_loop.h"
+
+namespace sph {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+// One uninterrupted stretch of steps: set-up, the Verlet loop, output.
+class Runner {
+ public:
+  Runner(Session& session) : session_(session), system_(session.system()) {}
+
+  void run(std::int64_t steps, bool firstChunk, bool lastChunk);
+
+ private:
+  void setup();
+  void computeForces(RunContext& context);
+  void step(RunContext& context);
+  void output(RunContext& context, bool force);
+  void writeDumps();
+  void showProgress(std::int64_t done, std::int64_t total);
+
+  Session& session_;
+  System& system_;
+  NeighborManager neighbors_;
+  PhysicsConfig config_;
+  double deltaP_ = 0.0;
+  RunStats stats_;
+  Clock::time_point start_, lastProgress_;
+  std::int64_t lastThermoStep_ = -1;
+  bool forceRebuild_ = false;
+};
+
+void Runner::setup() {
+  const PairSphParams& pair = *system_.pair;
+  for (const auto& fix : system_.fixes) fix->contribute(config_);
+  const double support = 2.0 * pair.h;
+  const double skin = system_.neighbor.skin.value_or(0.1 * support);
+  checkReadyToRun(system_, config_, support + skin);
+  deltaP_ = resolveDeltaP(system_);
+  neighbors_.configure(support, skin);
+  neighbors_.rebuild(system_);
+}
+
+// Density updates, equations of state, the pair loop and the post-force fixes.
+void Runner::computeForces(RunContext& context) {
+  Particles& P = system_.particles;
+  for (const auto& fix : system_.fixes) fix->updateDensity(context);
+  for (const auto& fix : system_.fixes) fix->preForce(context);
+  preparePairQuantities(P, *system_.pair);
+  P.refreshGhosts();
+  computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_);
+  for (const auto& fix : system_.fixes) fix->postForce(context);
+}
+
+void Runner::step(RunContext& context) {
+  for (const auto& fix : system_.fixes) fix->initialIntegrate(context);
+  system_.time += system_.dt;
+  ++system_.step;
+  neighbors_.update(system_, forceRebuild_);
+  forceRebuild_ = false;
+  computeForces(context);
+  for (const auto& fix : system_.fixes) fix->finalIntegrate(context);
+  forceRebuild_ = checkState(system_, config_.energy);
+  for (const auto& fix : system_.fixes) fix->endOfStep(context);
+}
+
+void Runner::writeDumps() {
+  for (const auto& dump : system_.dumps) {
+    if (system_.step % dump->every() != 0 || dump->lastWrittenStep == system_.step) continue;
+    dump->write(system_);
+    dump->lastWrittenStep = system_.step;
+  }
+}
+
+void Runner::output(RunContext&, bool force) {
+  const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  stats_.cpuSeconds = seconds;
+  stats_.neighborPairs = static_cast<double>(neighbors_.list().pairs());
+  const int every = system_.thermo.every;
+  if ((force || (every > 0 && system_.step % every == 0)) && lastThermoStep_ != system_.step) {
+    session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
+    lastThermoStep_ = system_.step;
+  }
+  writeDumps();
+}
+
+void Runner::showProgress(std::int64_t done, std::int64_t total) {
+  Log& log = session_.log();
+  if (!log.progressShown()) return;
+  const auto now = Clock::now();
+  if (now - lastProgress_ < std::chrono::milliseconds(250) && done < total) return;
+  lastProgress_ = now;
+  const double seconds = std::chrono::duration<double>(now - start_).count();
+  const double rate = seconds > 0.0 ? static_cast<double>(done) / seconds : 0.0;
+  const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
+  log.progress(fmt::format("  step {} ({}/{}, {:.0f}%)  {:.1f} steps/s  ETA {:.1f} s", system_.step,
+                           done, total, 100.0 * done / std::max<std::int64_t>(total, 1), rate,
+                           eta));
+}
+
+void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk) {
+  start_ = lastProgress_ = Clock::now();
+  setup();
+  RunContext context{system_, session_.log(), neighbors_.list(), config_, deltaP_};
+  computeForces(context);
+  for (const auto& fix : system_.fixes) fix->setup(context);
+  Log& log = session_.log();
+  ExpressionHost& host = session_.expressionHost();
+  if (firstChunk) {
+    log.message(fmt::format(
+        "Setting up run: {} particles ({} ghosts), {} neighbour pairs, cutoff {:.6g} m (skin "
+        "{:.6g} m), {} OpenMP threads",
+        system_.particles.owned(), system_.particles.ghosts(), neighbors_.list().pairs(),
+        neighbors_.list().cutoff(), neighbors_.skin(), omp_get_max_threads()));
+    log.message(thermoHeader(system_, system_.thermo, stats_, host));
+  }
+  output(context, firstChunk);
+
+  Particles lastGood;
+  const std::int64_t startStep = system_.step;
+  const double startTime = system_.time;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    lastGood = system_.particles;
+    const std::int64_t stepBefore = system_.step;
+    const double timeBefore = system_.time, dtBefore = system_.dt;
+    try {
+      step(context);
+    } catch (const RunError&) {
+      log.clearProgress();
+      system_.particles = std::move(lastGood);
+      system_.step = stepBefore, system_.time = timeBefore, system_.dt = dtBefore;
+      throw;
+    }
+    stats_.stepsPerSecond =
+        static_cast<double>(k + 1) /
+        std::max(1e-12, std::chrono::duration<double>(Clock::now() - start_).count());
+    output(context, lastChunk && k + 1 == steps);
+    showProgress(k + 1, steps);
+  }
+  log.clearProgress();
+  if (lastChunk) {
+    const std::string footer = thermoFooter(system_.thermo);
+    if (!footer.empty()) log.message(footer);
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double done = static_cast<double>(system_.step - startStep);
+  const double particles = static_cast<double>(system_.particles.owned());
+  log.message(fmt::format(
+      "Loop time of {:.4g} s for {} steps with {} particles: {:.4g} steps/s, {:.4g} "
+      "particle-steps/s; {} neighbour list builds; simulated {:.6g} s to t = {:.6g} s",
+      seconds, system_.step - startStep, system_.particles.owned(),
+      seconds > 0 ? done / seconds : 0.0, seconds > 0 ? done * particles / seconds : 0.0,
+      neighbors_.builds(), system_.time - startTime, system_.time));
+  if (system_.lostParticles > 0) {
+    log.message(fmt::format("Lost particles so far: {}", system_.lostParticles));
+  }
+}
+}  // namespace
+
+void runSteps(Session& session, const RunParams& params) {
+  if (params.every <= 0) {
+    Runner(session).run(params.steps, true, true);
+    return;
+  }
+  // run N every M "CMD": chunks of M steps with the commands in between, each chunk set up
+  // anew so the commands may change the scene.
+  for (std::int64_t done = 0; done < params.steps;) {
+    const std::int64_t chunk = std::min(params.every, params.steps - done);
+    Runner(session).run(chunk, done == 0, done + chunk == params.steps);
+    done += chunk;
+    for (const auto& command : params.commands) session.interpreter().executeLine(command);
+  }
+}
+
+}  // namespace sph

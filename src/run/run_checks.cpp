@@ -1,0 +1,98 @@
+#include "run/run_checks.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace sph {
+
+double resolveDeltaP(const System& system) {
+  const PairSphParams& pair = *system.pair;
+  if (!pair.tensCorr) return 0.0;
+  if (pair.tensCorr->deltaP) return *pair.tensCorr->deltaP;
+  return system.lattice->nearestSpacing();
+}
+
+void checkReadyToRun(const System& system, const PhysicsConfig& config, double cutoff) {
+  const auto fail = [](const std::string& message) { throw InputError("run: " + message, 0); };
+  if (!system.box.defined) fail("no simulation box yet; use create_box or read_data first");
+  if (system.particles.owned() == 0) fail("no particles; use create_atoms or read_data first");
+  if (!system.pair) fail("no pair style; use pair_style sph ... first");
+  if (system.interacts.empty()) fail("no pair coefficients; use pair_coeff * * after pair_style");
+  const PairSphParams& pair = *system.pair;
+  if (pair.tensCorr && !pair.tensCorr->deltaP && !system.lattice) {
+    fail("tensCorr needs DELTAP (pair_style sph ... tensCorr EPSILON DELTAP) or a lattice");
+  }
+  if (config.diffusionDelta && !config.continuity) {
+    fail("fix sph/density/diffusion needs fix sph/density/continuity (it adds to drho/dt)");
+  }
+  const Particles& P = system.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (!(P.mass[i] > 0.0)) {
+      fail(fmt::format("particle {} has mass {}; set masses with mass or set ... mass", P.id[i],
+                       P.mass[i]));
+    }
+    if (!(P.rho[i] > 0.0)) {
+      fail(fmt::format("particle {} has density {}; set densities with set ... density", P.id[i],
+                       P.rho[i]));
+    }
+  }
+  for (int d = 0; d < system.dimension; ++d) {
+    if (system.box.periodic(d) && cutoff >= 0.5 * system.box.length()[d]) {
+      fail(
+          fmt::format("the periodic box is {} m in {}, less than twice the cutoff 2h + skin = {} m",
+                      system.box.length()[d], "xyz"[d], cutoff));
+    }
+  }
+}
+
+bool checkState(System& system, bool energy) {
+  Particles& P = system.particles;
+  const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
+    throw RunError(
+        fmt::format("step {}: particle {} has a non-finite {} ({}, {}, {}); the run "
+                    "is unstable: reduce the time step",
+                    system.step, P.id[i], what, value.x(), value.y(), value.z()));
+  };
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (!P.x[i].allFinite()) nonFinite(i, "position", P.x[i]);
+    if (!P.v[i].allFinite()) nonFinite(i, "velocity", P.v[i]);
+    if (!std::isfinite(P.rho[i])) {
+      throw RunError(
+          fmt::format("step {}: particle {} has a non-finite density ({}); the run is "
+                      "unstable: reduce the time step",
+                      system.step, P.id[i], P.rho[i]));
+    }
+    if (energy && !std::isfinite(P.e[i])) {
+      throw RunError(fmt::format("step {}: particle {} has a non-finite internal energy ({})",
+                                 system.step, P.id[i], P.e[i]));
+    }
+  }
+  std::vector<bool> lost;
+  for (int d = 0; d < system.dimension; ++d) {
+    if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
+    for (size_t i = 0; i < P.owned(); ++i) {
+      const double x = P.x[i][d];
+      if (x >= system.box.lo[d] && x < system.box.hi[d]) continue;
+      if (!system.thermo.lostIgnore) {
+        throw RunError(fmt::format(
+            "step {}: particle {} left the box through the fixed {}{} boundary ({} = {} m, box "
+            "{} .. {} m); use thermo_modify lost ignore to drop such particles",
+            system.step, P.id[i], "xyz"[d], x < system.box.lo[d] ? "lo" : "hi", "xyz"[d], x,
+            system.box.lo[d], system.box.hi[d]));
+      }
+      lost.resize(P.owned(), false);
+      lost[i] = true;
+    }
+  }
+  if (lost.empty()) return false;
+  size_t count = 0;
+  for (bool l : lost) count += l;
+  P.removeOwned(lost);
+  system.lostParticles += static_cast<std::int64_t>(count);
+  return true;
+}
+
+}  // namespace sph

@@ -1,0 +1,35 @@
+#pragma once
+#include "neighbor/neighbor_list.h"
+#include "particles/particles.h"
+#include "sph/pair_sph_params.h"
+#include "sph/physics_config.h"
+
+namespace sph {
+
+// Per-particle quantities the pair loop reads instead of computing them per pair:
+// P/ρ² and Monaghan's (2000) R_a = ε |P_a|/ρ_a² for P_a < 0 (else 0). Owned particles only;
+// refresh the ghosts afterwards.
+void preparePairQuantities(Particles& particles, const PairSphParams& pair);
+
+// The one SPH pair loop. For every owned particle a, with ∇_a W_ab = F(r) x_ab:
+//   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab + R f_ab^4) ∇_a W_ab     (Monaghan 1992)
+//             + Σ_b m_b ν (ρ_a+ρ_b)/(ρ_a ρ_b) x_ab·∇_a W_ab/(r² + 0.01h²) v_ab  (Morris 1997, 8)
+//   dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab                                          (continuity)
+//             + 2 δ h c̄_ab Σ_b (ρ_a − ρ_b) F(r) m_b/ρ_b    (δ-SPH, Molteni & Colagrossi 2009)
+//   de_a/dt = ½ Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab) v_ab·∇_a W_ab          (Monaghan 1992)
+// Writes f = m a (N), drho and de of owned particles. Specialised at compile time for the
+// dimension, the kernel and each switched-on term; chosen once per call.
+// `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given).
+void computePairForces(Particles& particles, const NeighborList& neighbors,
+                       const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                       double deltaP);
+
+// Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`.
+void summationDensity(Particles& particles, const NeighborList& neighbors,
+                      const PairSphParams& pair, int dimension, std::uint32_t groupBit);
+
+// Shepard filter ρ_a = Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab (self included).
+void shepardDensity(Particles& particles, const NeighborList& neighbors, const PairSphParams& pair,
+                    int dimension, std::uint32_t groupBit);
+
+}  // namespace sph

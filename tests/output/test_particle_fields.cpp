@@ -1,0 +1,87 @@
+// The one list of per-particle output fields: every accessor reads and writes its own member.
+#include <catch2/catch.hpp>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "output/particle_fields.h"
+#include "output_fixture.h"
+
+using namespace sph;
+
+TEST_CASE("every particle field reads and writes the member it names", "[output]") {
+  using Member = std::function<double&(Particles&, int)>;
+  const std::map<std::string, std::pair<int, Member>> members = {
+      {"mass", {1, [](Particles& P, int) -> double& { return P.mass[1]; }}},
+      {"x", {1, [](Particles& P, int) -> double& { return P.x[1][0]; }}},
+      {"y", {1, [](Particles& P, int) -> double& { return P.x[1][1]; }}},
+      {"z", {1, [](Particles& P, int) -> double& { return P.x[1][2]; }}},
+      {"position", {3, [](Particles& P, int c) -> double& { return P.x[1][c]; }}},
+      {"vx", {1, [](Particles& P, int) -> double& { return P.v[1][0]; }}},
+      {"vy", {1, [](Particles& P, int) -> double& { return P.v[1][1]; }}},
+      {"vz", {1, [](Particles& P, int) -> double& { return P.v[1][2]; }}},
+      {"velocity", {3, [](Particles& P, int c) -> double& { return P.v[1][c]; }}},
+      {"fx", {1, [](Particles& P, int) -> double& { return P.f[1][0]; }}},
+      {"fy", {1, [](Particles& P, int) -> double& { return P.f[1][1]; }}},
+      {"fz", {1, [](Particles& P, int) -> double& { return P.f[1][2]; }}},
+      {"force", {3, [](Particles& P, int c) -> double& { return P.f[1][c]; }}},
+      {"rho", {1, [](Particles& P, int) -> double& { return P.rho[1]; }}},
+      {"p", {1, [](Particles& P, int) -> double& { return P.p[1]; }}},
+      {"e", {1, [](Particles& P, int) -> double& { return P.e[1]; }}},
+      {"drho", {1, [](Particles& P, int) -> double& { return P.drho[1]; }}},
+      {"soundSpeed", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
+      {"c", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
+  };
+  std::set<std::string> listed;
+  for (const ParticleFieldInfo& f : particleFields()) {
+    const std::string name(f.name);
+    INFO(name);
+    listed.insert(name);
+    REQUIRE(findParticleField(name) == &f);
+    System s;
+    test::addParticle(s, {1, 1});
+    test::addParticle(s, {2, 1});
+    Particles& P = s.particles;
+    if (name == "id" || name == "type") {
+      CHECK(f.integer);
+      f.set(P, 1, 0, 42);
+      CHECK((name == "id" ? static_cast<double>(P.id[1]) : P.type[1]) == 42);
+      CHECK(f.get(P, 1, 0) == 42);
+      CHECK((name == "id" ? P.id[0] : P.type[0]) == 1);  // the other particle is untouched
+      continue;
+    }
+    REQUIRE(members.count(name) == 1);
+    const auto& [components, member] = members.at(name);
+    CHECK_FALSE(f.integer);
+    REQUIRE(f.components == components);
+    for (int c = 0; c < components; ++c) {
+      member(P, c) = 10.5 + c;
+      CHECK(f.get(P, 1, c) == 10.5 + c);
+      f.set(P, 1, c, -3.25 - c);
+      CHECK(member(P, c) == -3.25 - c);
+    }
+  }
+  CHECK(listed.size() == members.size() + 2);
+  CHECK(findParticleField("velocity2") == nullptr);
+  // The canonical fields cover the stored state once each.
+  std::set<std::string> canonical;
+  for (const auto& f : particleFields()) {
+    if (f.canonical) canonical.insert(std::string(f.name));
+  }
+  CHECK(canonical == std::set<std::string>{"id", "type", "mass", "position", "velocity", "force",
+                                           "rho", "p", "e", "drho", "soundSpeed"});
+  CHECK(scalarParticleFieldNames() ==
+        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c");
+}
+
+TEST_CASE("outputValues interleaves components of the owned particles only", "[output]") {
+  System s;
+  test::addParticle(s, {1, 1, Vec3(1, 2, 3), Vec3(4, 5, 6)});
+  test::addParticle(s, {2, 1, Vec3(7, 8, 9), Vec3(10, 11, 12)});
+  s.particles.addGhost(0, Vec3(100, 0, 0));
+  CHECK(outputValues(s, particleOutputField(*findParticleField("position"))) ==
+        std::vector<double>{1, 2, 3, 7, 8, 9});
+  CHECK(outputValues(s, particleOutputField(*findParticleField("vy"))) ==
+        std::vector<double>{5, 11});
+  CHECK_THROWS_WITH(outputValues(s, computeOutputField("x")), "c_x: compute 'x' no longer exists");
+}

@@ -1,0 +1,71 @@
+// Summation density on a lattice, and periodic images keeping every particle's neighbours.
+#include <catch2/catch.hpp>
+
+#include "../commands/test_session.h"
+#include "neighbor/neighbor_list.h"
+#include "neighbor/periodic_ghosts.h"
+#include "scene_builder.h"
+#include "sph/force_loop.h"
+
+using namespace sph;
+using sph::test::TestSession;
+
+TEST_CASE("summation density on a uniform lattice is rho0 within 1% in the bulk", "[physics]") {
+  for (KernelKind kernel : {KernelKind::CubicSpline, KernelKind::Wendland}) {
+    for (int dimension : {2, 3}) {
+      System s;
+      const double dx = 0.001, L = (dimension == 2 ? 16 : 10) * dx;
+      test::makeBox(s, dimension, Vec3::Zero(), Vec3(L, L, L), BoundaryKind::Fixed);
+      test::fillLattice(s, Vec3::Zero(), Vec3(L, L, L), dx, 1000.0);
+      PairSphParams pair;
+      pair.kernel = kernel;
+      pair.h = 1.5 * dx;  // (Wendland at 1.3 dx sums to 1.05% below rho0 in 2D)
+      NeighborList list;
+      list.build(s.particles, dimension, 2 * pair.h, {}, 0);
+      summationDensity(s.particles, list, pair, dimension, 1u);
+      double worst = 0.0;
+      size_t bulk = 0;
+      const Vec3 centre = Vec3::Constant(0.5 * L);
+      for (size_t i = 0; i < s.particles.owned(); ++i) {
+        Vec3 offset = s.particles.x[i] - centre;
+        if (dimension == 2) offset.z() = 0;
+        if (offset.cwiseAbs().maxCoeff() > 0.5 * L - 2 * pair.h - dx) continue;
+        worst = std::max(worst, std::abs(s.particles.rho[i] / 1000.0 - 1.0));
+        ++bulk;
+      }
+      INFO((kernel == KernelKind::Wendland ? "wendland " : "cubicspline ") << dimension << "D");
+      REQUIRE(bulk > 0);
+      CHECK(worst < 0.01);
+      // A free surface shows as a lower density (about half at a flat face).
+      CHECK(s.particles.rho[0] < 0.8 * 1000.0);
+    }
+  }
+}
+
+TEST_CASE("a particle crossing a periodic face keeps its neighbours", "[physics]") {
+  TestSession t;
+  System& s = t.session().system();
+  const double dx = 0.001, L = 12 * dx;
+  test::makeBox(s, 2, Vec3::Zero(), Vec3(L, L, 0.1), BoundaryKind::Periodic);
+  test::fillLattice(s, Vec3::Zero(), Vec3(L, L, 0), dx, 1000.0);
+  for (auto& v : s.particles.v) v = Vec3(1.0, 0.3, 0.0);  // drift across the faces
+  // Summation density is Σ m W over neighbours: it stays rho(lattice) for every particle only
+  // if each one keeps all its neighbours while it and they cross faces.
+  REQUIRE_FALSE(
+      t.run("pair_style sph wendland 0.0013\nfix rho all sph/density/summation\n"
+            "fix nve all nve/sph\ntimestep 5e-5\nthermo 0\nrun 1\n"));
+  const double reference = s.particles.rho[0];
+  REQUIRE_FALSE(t.run("run 400\n"));  // 20 mm in x: every particle crosses the x face
+  double lo = 1e300, hi = 0;
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    lo = std::min(lo, s.particles.rho[i]);
+    hi = std::max(hi, s.particles.rho[i]);
+  }
+  CHECK(lo == Approx(reference).epsilon(1e-12));
+  CHECK(hi == Approx(reference).epsilon(1e-12));
+  // Everyone is still inside the box, and has moved.
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    CHECK(s.box.inside(s.particles.x[i], 2));
+  }
+  CHECK(s.time == Approx(401 * 5e-5));
+}

@@ -1,0 +1,59 @@
+// Kernels: normalisation by quadrature, gradients against finite differences, support 2h.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "sph/kernels.h"
+
+using namespace sph;
+
+namespace {
+// ∫ W dV over the support by the midpoint rule in r: 2π r dr (2D), 4π r² dr (3D).
+template <typename Kernel>
+double integral(const Kernel& k, int dimension) {
+  const int n = 200000;
+  const double dr = k.support() / n;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double r = (i + 0.5) * dr;
+    sum += k.W(r) * (dimension == 2 ? 2.0 * std::numbers::pi * r : 4.0 * std::numbers::pi * r * r);
+  }
+  return sum * dr;
+}
+
+template <typename Kernel>
+void checkGradient(const Kernel& k) {
+  for (double q : {0.1, 0.5, 0.99, 1.01, 1.5, 1.9}) {
+    const double r = q * k.h, eps = 1e-6 * k.h;
+    const double numeric = (k.W(r + eps) - k.W(r - eps)) / (2 * eps);
+    INFO("q = " << q);
+    CHECK(k.gradFactor(r) * r == Approx(numeric).epsilon(1e-6));
+  }
+  CHECK(k.W(2.0 * k.h) == 0.0);
+  CHECK(k.W(2.5 * k.h) == 0.0);
+  CHECK(k.gradFactor(2.0 * k.h) == 0.0);
+  CHECK(k.W(0.0) > k.W(0.5 * k.h));
+}
+}  // namespace
+
+TEST_CASE("kernels integrate to one in 2D and 3D", "[kernels]") {
+  for (double h : {1e-3, 0.37, 2.0}) {
+    INFO("h = " << h);
+    CHECK(integral(CubicSplineKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(CubicSplineKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(WendlandKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(WendlandKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
+  }
+}
+
+TEST_CASE("kernel gradients match finite differences and vanish at the support", "[kernels]") {
+  checkGradient(CubicSplineKernel<2>(0.01));
+  checkGradient(CubicSplineKernel<3>(0.01));
+  checkGradient(WendlandKernel<2>(0.01));
+  checkGradient(WendlandKernel<3>(0.01));
+}
+
+TEST_CASE("the run-time kernel choice gives the same values as the types", "[kernels]") {
+  CHECK(kernelValue(KernelKind::Wendland, 2, 0.1, 0.05) == WendlandKernel<2>(0.1).W(0.05));
+  CHECK(kernelValue(KernelKind::CubicSpline, 3, 0.1, 0.15) == CubicSplineKernel<3>(0.1).W(0.15));
+}
