@@ -7,6 +7,7 @@
 
 #include "app/session.h"
 #include "core/parse_number.h"
+#include "output/thermo.h"
 
 namespace sph {
 
@@ -87,13 +88,9 @@ double SessionExpressionHost::variableAt(const std::string& name, size_t i) {
 }
 
 std::optional<double> SessionExpressionHost::keyword(const std::string& name) {
-  const System& s = session_.system();
-  if (name == "step") return static_cast<double>(s.step);
-  if (name == "time") return s.time;
-  if (name == "dt") return s.dt;
-  if (name == "atoms") return static_cast<double>(s.particles.owned());
-  if (name == "ke") return groupFunction(GroupFunction::Ke, "all", "");
-  return std::nullopt;
+  // Every thermo keyword (step time dt atoms ke rhomin ... ); the run-time ones (cpu, tps,
+  // neigh) are 0 outside a run.
+  return thermoKeyword(session_.system(), RunStats{}, name);
 }
 
 std::uint32_t SessionExpressionHost::groupBit(const std::string& group) const {
