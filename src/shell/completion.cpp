@@ -18,6 +18,19 @@ std::vector<std::string> splitOnSpace(std::string_view text) {
 void addStyles(const Registry& registry, EntryKind kind, std::vector<std::string>& out) {
   for (const auto& name : registry.names(kind)) out.push_back(name);
 }
+
+template <typename List>
+std::vector<std::string> idsOf(const List& list) {
+  std::vector<std::string> ids;
+  for (const auto& item : list) ids.push_back(item->id());
+  return ids;
+}
+
+std::vector<std::string> regionIds(const System& system) {
+  std::vector<std::string> ids;
+  for (const auto& [id, region] : system.regions) ids.push_back(id);
+  return ids;
+}
 }  // namespace
 
 Completion completeWord(const Session& session, std::string_view lineBefore,
@@ -34,6 +47,10 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
   } else if (partial.substr(0, 2) == "v_") {
     all = session.variables().names();
     prefix = "v_";
+    stem = partial.substr(2);
+  } else if (partial.substr(0, 2) == "c_") {
+    all = idsOf(session.system().computes);
+    prefix = "c_";
     stem = partial.substr(2);
   } else {
     const auto words = splitOnSpace(lineBefore);
@@ -62,6 +79,15 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
       all = {"index", "loop", "equal", "string", "atom", "delete"};
     } else if ((command == "group" || command == "velocity") && n == 1) {
       all = groups;
+    } else if (command == "unfix" && n == 1) {
+      all = idsOf(session.system().fixes);
+    } else if ((command == "undump" || command == "dump_modify") && n == 1) {
+      all = idsOf(session.system().dumps);
+    } else if (command == "uncompute" && n == 1) {
+      all = idsOf(session.system().computes);
+    } else if (n >= 1 && (words[n - 1] == "region" || (command == "create_box" && n == 2) ||
+                          (command == "fix" && n == 4 && words[3] == "wall/region/sph"))) {
+      all = regionIds(session.system());
     } else if (command == "info" && n == 1) {
       all = {"system", "particles", "fixes", "pairs", "variables"};
     } else if (command == "echo" && n == 1) {

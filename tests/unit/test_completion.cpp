@@ -1,9 +1,11 @@
 // TAB completion candidates, without readline: what the shell offers in each position.
 #include <catch2/catch.hpp>
+#include <sstream>
 
 #include "app/registry.h"
 #include "app/session.h"
 #include "shell/completion.h"
+#include "shell/interpreter.h"
 
 using namespace sph;
 
@@ -42,4 +44,21 @@ TEST_CASE("file names are left to readline after include", "[completion]") {
   Session session(commandRegistry());
   CHECK(completeWord(session, "include ", "sc").wantsFileName);
   CHECK_FALSE(completeWord(session, "", "sc").wantsFileName);
+}
+
+TEST_CASE("existing IDs complete where a command expects them", "[completion]") {
+  Session session(commandRegistry());
+  std::istringstream script(
+      "region tank block 0 1 0 1 0 1 units box\nregion tap sphere 0 0 0 1 units box\n"
+      "create_box 1 tank\nfix flow all addforce 1 0 0\nfix fall all gravity 9.81 vector 0 0 -1\n"
+      "compute rmax all reduce max rho\n");
+  session.log().setScreen(false);
+  session.interpreter().runStream(script, "setup");
+  CHECK(completeWord(session, "unfix ", "f").candidates ==
+        std::vector<std::string>{"fall", "flow"});
+  CHECK(completeWord(session, "create_atoms 1 region ", "ta").candidates ==
+        std::vector<std::string>{"tank", "tap"});
+  CHECK(completeWord(session, "uncompute ", "").candidates == std::vector<std::string>{"rmax"});
+  CHECK(completeWord(session, "thermo_style custom step ", "c_r").candidates ==
+        std::vector<std::string>{"c_rmax"});
 }
