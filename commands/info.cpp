@@ -58,8 +58,10 @@ std::string boxText(const System& s) {
 // Fixes in the order they act, then computes and dumps.
 std::string fixesText(const System& s) {
   std::string out = s.fixes.empty() ? "fixes: none\n" : "fixes:\n";
-  for (const auto& f : s.fixes) out += fmt::format("  {} {} {}\n", f->id(), f->group(), f->describe());
-  for (const auto& c : s.computes) out += fmt::format("compute {} {} {}\n", c->id(), c->group(), c->describe());
+  for (const auto& f : s.fixes)
+    out += fmt::format("  {} {} {}\n", f->id(), f->group(), f->describe());
+  for (const auto& c : s.computes)
+    out += fmt::format("compute {} {} {}\n", c->id(), c->group(), c->describe());
   for (const auto& d : s.dumps) {
     out += fmt::format("dump {} {} every {}: {}\n", d->id(), d->group(), d->every(), d->describe());
   }
@@ -103,7 +105,9 @@ void run(Session& session, const Args& args) {
         out += fmt::format("types: {}{}\n", s.ntypes, s.ntypes ? ", masses" + masses + " kg" : "");
         break;
       }
-      case 2: out += fixesText(s); break;
+      case 2:
+        out += fixesText(s);
+        break;
       case 3:
         out += pairText(s);
         break;

@@ -7,7 +7,8 @@
 namespace sph {
 
 std::string FixGravity::describe() const {
-  return fmt::format("gravity g = ({}, {}, {}) m/s^2", g_.x(), g_.y(), g_.z());
+  // + 0.0 turns -0 into 0 for display.
+  return fmt::format("gravity g = ({}, {}, {}) m/s^2", g_.x() + 0.0, g_.y() + 0.0, g_.z() + 0.0);
 }
 
 void FixGravity::postForce(RunContext& context) {

@@ -49,12 +49,12 @@ void FixSphPressure::preForce(RunContext& context) {
   if (bad > 0) {
     const size_t i = static_cast<size_t>(n - bad);
     throw RunError(fmt::format(
-        "step {}: particle {} has density {:.6g} kg/m^3, outside {} (fix {} sph/pressure, "
-        "rho0 = {}); reduce the time step or raise the sound speed",
+        "step {}: particle {} has density {:.6g} kg/m^3, outside {} (fix {} {}); reduce the "
+        "time step or raise the sound speed",
         context.system.step, P.id[i], P.rho[i],
         bounded ? fmt::format("[{}, {}]", 0.5 * eos_.rho0, 2.0 * eos_.rho0)
                 : std::string("(0, inf)"),
-        id(), eos_.rho0));
+        id(), describe()));
   }
 }
 

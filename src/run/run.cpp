@@ -42,17 +42,14 @@ class Runner {
   RunStats stats_;
   Clock::time_point start_, lastProgress_;
   std::int64_t lastThermoStep_ = -1;
-  bool forceRebuild_ = false;
 };
 
 void Runner::setup() {
-  const PairSphParams& pair = *system_.pair;
   for (const auto& fix : system_.fixes) fix->contribute(config_);
-  const double support = 2.0 * pair.h;
-  const double skin = system_.neighbor.skin.value_or(0.1 * support);
-  checkReadyToRun(system_, config_, support + skin);
+  checkReadyToRun(system_, config_);
+  const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
-  neighbors_.configure(support, skin);
+  neighbors_.configure(support, listCutoff(system_) - support);
   neighbors_.rebuild(system_);
 }
 
@@ -71,11 +68,13 @@ void Runner::step(RunContext& context) {
   for (const auto& fix : system_.fixes) fix->initialIntegrate(context);
   system_.time += system_.dt;
   ++system_.step;
-  neighbors_.update(system_, forceRebuild_);
-  forceRebuild_ = false;
+  // Positions change only in initialIntegrate: check them before they are binned.
+  checkFinite(system_, config_.energy);
+  const bool lost = removeLostParticles(system_);
+  neighbors_.update(system_, lost);
   computeForces(context);
   for (const auto& fix : system_.fixes) fix->finalIntegrate(context);
-  forceRebuild_ = checkState(system_, config_.energy);
+  checkFinite(system_, config_.energy);
   for (const auto& fix : system_.fixes) fix->endOfStep(context);
 }
 

@@ -15,7 +15,12 @@ double resolveDeltaP(const System& system) {
   return system.lattice->nearestSpacing();
 }
 
-void checkReadyToRun(const System& system, const PhysicsConfig& config, double cutoff) {
+double listCutoff(const System& system) {
+  const double support = 2.0 * system.pair->h;
+  return support + system.neighbor.skin.value_or(0.1 * support);
+}
+
+void checkReadyToRun(const System& system, const PhysicsConfig& config) {
   const auto fail = [](const std::string& message) { throw InputError("run: " + message, 0); };
   if (!system.box.defined) fail("no simulation box yet; use create_box or read_data first");
   if (system.particles.owned() == 0) fail("no particles; use create_atoms or read_data first");
@@ -39,6 +44,7 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config, double c
                        P.rho[i]));
     }
   }
+  const double cutoff = listCutoff(system);
   for (int d = 0; d < system.dimension; ++d) {
     if (system.box.periodic(d) && cutoff >= 0.5 * system.box.length()[d]) {
       fail(
@@ -48,8 +54,8 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config, double c
   }
 }
 
-bool checkState(System& system, bool energy) {
-  Particles& P = system.particles;
+void checkFinite(const System& system, bool energy) {
+  const Particles& P = system.particles;
   const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
     throw RunError(
         fmt::format("step {}: particle {} has a non-finite {} ({}, {}, {}); the run "
@@ -70,6 +76,10 @@ bool checkState(System& system, bool energy) {
                                  system.step, P.id[i], P.e[i]));
     }
   }
+}
+
+bool removeLostParticles(System& system) {
+  Particles& P = system.particles;
   std::vector<bool> lost;
   for (int d = 0; d < system.dimension; ++d) {
     if (system.box.boundary[d] != BoundaryKind::Fixed) continue;

@@ -40,9 +40,10 @@ void Args::expectCount(size_t first, size_t min, long max, std::string_view usag
         static_cast<int>(words_.size()));
   }
   if (max >= 0 && n > static_cast<size_t>(max)) {
-    throw InputError(fmt::format("{}: expected {}, got {} arguments (unexpected '{}')", context_,
-                                 usage, n, words_[first + static_cast<size_t>(max)]),
-                     static_cast<int>(first + static_cast<size_t>(max)));
+    throw InputError(
+        fmt::format("{}: expected {}, got {} argument{} (unexpected '{}')", context_, usage, n,
+                    n == 1 ? "" : "s", words_[first + static_cast<size_t>(max)]),
+        static_cast<int>(first + static_cast<size_t>(max)));
   }
 }
 

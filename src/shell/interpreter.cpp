@@ -223,6 +223,12 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
     throw LocatedError(formatError(e.what(), where, "", -1, 0));
   } catch (const ExpressionError& e) {
     throw LocatedError(formatError(e.what(), where, line, -1, 0));
+  } catch (const LocatedError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A failure that is not the user's (out of memory, a bug): still one ERROR line.
+    throw LocatedError(formatError(std::string("internal error in ") + texts[0] + ": " + e.what(),
+                                   where, line, -1, 0));
   }
 }
 

@@ -95,7 +95,7 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
       {"", "fix g all nve/sph", "fix: fix ID 'g' is already a gravity fix; unfix it first"},
       // nve/sph, nve/sph/stationary
       {"", "fix a all nve/sph extra",
-       "fix nve/sph: expected no arguments after nve/sph, got 1 arguments (unexpected 'extra')"},
+       "fix nve/sph: expected no arguments after nve/sph, got 1 argument (unexpected 'extra')"},
       {"", "fix a all nve/sph/stationary 1 2",
        "fix nve/sph/stationary: expected no arguments after nve/sph/stationary, got 2 arguments "
        "(unexpected '1')"},
@@ -156,7 +156,7 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
       // density fixes
       {"", "fix a all sph/density/continuity 1",
        "fix sph/density/continuity: expected no arguments after sph/density/continuity, got 1 "
-       "arguments (unexpected '1')"},
+       "argument (unexpected '1')"},
       {"", "fix a all sph/density/summation every",
        "fix sph/density/summation: expected N, a positive number of steps, got nothing"},
       {"", "fix a all sph/density/summation every 0",
@@ -223,8 +223,7 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
        "fix wall/sph: expected xplane or yplane in a 2D scene, got 'zplane'"},
       {"", "fix a all wall/sph xplane NULL NULL 0.001 10",
        "fix wall/sph: expected at least one of LO and HI that is not NULL, got 'NULL'"},
-      {"", "fix a all wall/sph xplane 1 1 0.001 10",
-       "fix wall/sph: expected HI above LO, got '1'"},
+      {"", "fix a all wall/sph xplane 1 1 0.001 10", "fix wall/sph: expected HI above LO, got '1'"},
       {"", "fix a all wall/sph zplane 1 0.5 0.001 10",
        "fix wall/sph: expected HI above LO, got '0.5'"},
       {"", "fix a all wall/sph xplane a 1 0.001 10",
@@ -261,9 +260,10 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
       // enforce2d
       {"", "fix a all enforce2d", "fix enforce2d: needs dimension 2"},
       {k2d, "fix a all enforce2d x",
-       "fix enforce2d: expected no arguments after enforce2d, got 1 arguments (unexpected 'x')"},
+       "fix enforce2d: expected no arguments after enforce2d, got 1 argument (unexpected 'x')"},
       // dt/sph
-      {"", "fix a all dt/sph", "fix dt/sph: expected CFL [max DTMAX] after dt/sph, got 0 arguments"},
+      {"", "fix a all dt/sph",
+       "fix dt/sph: expected CFL [max DTMAX] after dt/sph, got 0 arguments"},
       {"", "fix a all dt/sph 0",
        "fix dt/sph: expected CFL, the Courant number (0 < CFL <= 1), got '0'"},
       {"", "fix a all dt/sph 1.5",
@@ -321,8 +321,7 @@ TEST_CASE("unfix, timestep, neighbor, neigh_modify and run give exact errors, ch
       {"", "neighbor 0.001 nsq",
        "neighbor: expected bin (the only neighbour-search style), got 'nsq'"},
       {"", "neighbor 0.001", "neighbor: expected SKIN bin, got 1 argument"},
-      {"", "neighbor 0.001 bin x",
-       "neighbor: expected SKIN bin, got 3 arguments (unexpected 'x')"},
+      {"", "neighbor 0.001 bin x", "neighbor: expected SKIN bin, got 3 arguments (unexpected 'x')"},
       {"", "neigh_modify",
        "neigh_modify: expected every N, delay M and/or check yes|no, got 0 arguments"},
       {"", "neigh_modify every",
@@ -331,8 +330,7 @@ TEST_CASE("unfix, timestep, neighbor, neigh_modify and run give exact errors, ch
       {"", "neigh_modify every 0", "neigh_modify: expected N after every (> 0), got '0'"},
       {"", "neigh_modify every 1.5", "neigh_modify: expected N after every (> 0), got '1.5'"},
       {"", "neigh_modify delay -1", "neigh_modify: expected M after delay (>= 0), got '-1'"},
-      {"", "neigh_modify check maybe",
-       "neigh_modify: expected yes or no after check, got 'maybe'"},
+      {"", "neigh_modify check maybe", "neigh_modify: expected yes or no after check, got 'maybe'"},
       // The valid words before the bad one are not applied either.
       {"", "neigh_modify every 3 delay",
        "neigh_modify: expected M after delay (>= 0), got nothing"},
@@ -358,8 +356,9 @@ TEST_CASE("run N upto before the current step is an error", "[fixes]") {
   System& s = t.session().system();
   test::makeBox(s, 2, Vec3::Zero(), Vec3(0.02, 0.02, 0.02), BoundaryKind::Fixed);
   test::fillLattice(s, Vec3(0.005, 0.005, 0), Vec3(0.01, 0.01, 0), 0.001, 1000.0);
-  REQUIRE_FALSE(t.run("pair_style sph wendland 0.001\nfix nve all nve/sph\ntimestep 1e-5\n"
-                      "thermo 0\nrun 10\n"));
+  REQUIRE_FALSE(
+      t.run("pair_style sph wendland 0.001\nfix nve all nve/sph\ntimestep 1e-5\n"
+            "thermo 0\nrun 10\n"));
   REQUIRE(s.step == 10);
   const Snapshot before = snapshot(s);
   CHECK(t.errorOf("run 5 upto") ==
@@ -439,10 +438,8 @@ TEST_CASE("run checks the scene before the first step", "[fixes]") {
              {"mass", -1e-3, "particle 37 has mass -0.001; set masses with mass or set ... mass"},
              {"mass", std::nan(""),
               "particle 37 has mass nan; set masses with mass or set ... mass"},
-             {"density", 0.0,
-              "particle 37 has density 0; set densities with set ... density"},
-             {"density", -5.0,
-              "particle 37 has density -5; set densities with set ... density"},
+             {"density", 0.0, "particle 37 has density 0; set densities with set ... density"},
+             {"density", -5.0, "particle 37 has density -5; set densities with set ... density"},
          }) {
       INFO(field << " = " << value);
       TestSession t;
@@ -460,8 +457,8 @@ TEST_CASE("run checks the scene before the first step", "[fixes]") {
     test::fillLattice(s, Vec3(0.005, 0.005, 0), Vec3(0.01, 0.01, 0), 0.001, 1000.0);
     REQUIRE_FALSE(t.run("pair_style sph wendland 0.0013 tensCorr 0.2\nfix nve all nve/sph\n"));
     REQUIRE_FALSE(s.lattice);
-    checkRunFails(t,
-                  "tensCorr needs DELTAP (pair_style sph ... tensCorr EPSILON DELTAP) or a lattice");
+    checkRunFails(
+        t, "tensCorr needs DELTAP (pair_style sph ... tensCorr EPSILON DELTAP) or a lattice");
     // With DELTAP it runs.
     REQUIRE_FALSE(t.run("pair_style sph wendland 0.0013 tensCorr 0.2 0.001\nthermo 0\nrun 1\n"));
     CHECK(s.step == 1);
@@ -502,7 +499,7 @@ TEST_CASE("valid fix lines at the edges of their ranges are accepted", "[fixes]"
       "fix a all sph/pressure Tait 1e5 1000 7 -100\nfix b all sph/pressure relativ 1e5 1000 5\n"
       "fix c all sph/pressure absolut 4\nfix d all sph/pressure idealgas 1.0001\n"
       "fix e all sph/density/summation\nfix f all sph/density/corr shepard every 1\n"
-      "fix g all gravity -9.81 vector 0 2 0\nfix h all wall/sph yplane 0 NULL 0.001 10\n"
+      "fix g all gravity 9.81 vector 0 -2 0\nfix h all wall/sph yplane 0 NULL 0.001 10\n"
       "fix i all wall/sph xplane NULL 1 0.001 10\nfix j all wall/region/sph tank 0.001 10\n"
       "fix k all setforce NULL NULL NULL\nfix l all addforce 0 -1 0\nfix m all enforce2d\n"
       "fix n all dt/sph 1\nfix o all check/timestep/sph 1 1\nfix p all dt/sph 0.2 max 1e-4\n"));
@@ -522,11 +519,14 @@ TEST_CASE("valid fix lines at the edges of their ranges are accepted", "[fixes]"
   CHECK(s.fixes[0]->id() == "a");
   CHECK(s.fixes[1]->id() == "c");
   CHECK(s.fixes[14]->id() == "p");
-  // timestep, neighbor, neigh_modify set what they say.
+  // timestep, neighbor, neigh_modify set what they say (and the snapshot of the error tables
+  // sees it).
+  const Snapshot before = snapshot(s);
   REQUIRE_FALSE(t.run("timestep 2.5e-6\nneighbor 0 bin\nneigh_modify delay 3 every 2 check no\n"));
   CHECK(s.dt == 2.5e-6);
   CHECK(s.neighbor.skin == 0.0);
   CHECK(s.neighbor.every == 2);
   CHECK(s.neighbor.delay == 3);
   CHECK_FALSE(s.neighbor.check);
+  CHECK_FALSE(snapshot(s) == before);
 }

@@ -36,7 +36,7 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
       {"", "thermo_style", "thermo_style: expected one or custom KEYWORDS..., got 0 arguments"},
       {"", "thermo_style multi", "thermo_style: expected one or custom, got 'multi'"},
       {"", "thermo_style one step",
-       "thermo_style: expected nothing after one, got 1 arguments (unexpected 'step')"},
+       "thermo_style: expected nothing after one, got 1 argument (unexpected 'step')"},
       {"", "thermo_style custom",
        "thermo_style: expected at least one keyword after custom, got 0 arguments"},
       {"", "thermo_style custom step temp",
@@ -189,14 +189,14 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
        "compute reduce: compute 'm' (c_m) gives one number, not one per particle"},
       // per-particle computes
       {"", "compute p all sph/p/atom extra",
-       "compute sph/p/atom: expected no arguments after sph/p/atom, got 1 arguments (unexpected "
+       "compute sph/p/atom: expected no arguments after sph/p/atom, got 1 argument (unexpected "
        "'extra')"},
       {"", "compute p all sph/rho/atom 1",
-       "compute sph/rho/atom: expected no arguments after sph/rho/atom, got 1 arguments "
+       "compute sph/rho/atom: expected no arguments after sph/rho/atom, got 1 argument "
        "(unexpected '1')"},
       {"", "compute p all sph/integrity/atom wendland",
        "compute sph/integrity/atom: expected no arguments after sph/integrity/atom, got 1 "
-       "arguments (unexpected 'wendland')"},
+       "argument (unexpected 'wendland')"},
       // uncompute
       {"", "uncompute", "uncompute: expected ID, got 0 arguments"},
       {"", "uncompute nope", "uncompute: expected an existing compute ID, got 'nope'"},
