@@ -3,6 +3,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/style_lookup.h"
 #include "core/variables.h"
 #include "shell/args.h"
 
@@ -17,13 +18,8 @@ void run(Session& session, const Args& args) {
     args.failWith(1, fmt::format("compute ID '{}' is already in use; uncompute it first", args[1]));
   }
   if (!system.groups.bit(args[2])) args.fail(2, "an existing group (see group)");
-  const Registry& registry = session.registry();
-  const Entry* style = registry.find(EntryKind::ComputeStyle, args[3]);
-  if (!style) {
-    args.failWith(3, fmt::format("unknown compute style '{}'{}", args[3],
-                                 registry.suggestion(EntryKind::ComputeStyle, args[3])));
-  }
-  style->run(session, args.withContext("compute " + args[3]));
+  const Entry& style = findStyle(session, args, EntryKind::ComputeStyle, 3);
+  runStyle(session, args, style, 3);
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/style_lookup.h"
 #include "core/variables.h"
 #include "output/particle_fields.h"
 #include "shell/args.h"
@@ -20,14 +21,9 @@ void run(Session& session, const Args& args) {
     args.failWith(1, fmt::format("dump ID '{}' is already in use; undump it first", args[1]));
   }
   if (!system.groups.bit(args[2])) args.fail(2, "an existing group (see group)");
-  const Registry& registry = session.registry();
-  const Entry* style = registry.find(EntryKind::DumpStyle, args[3]);
-  if (!style) {
-    args.failWith(3, fmt::format("unknown dump style '{}'{}", args[3],
-                                 registry.suggestion(EntryKind::DumpStyle, args[3])));
-  }
+  const Entry& style = findStyle(session, args, EntryKind::DumpStyle, 3);
   dumpEvery(args, 4);
-  style->run(session, args.withContext("dump " + args[3]));
+  runStyle(session, args, style, 3);
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/style_lookup.h"
 #include "core/variables.h"
 #include "shell/args.h"
 
@@ -14,17 +15,12 @@ void run(Session& session, const Args& args) {
   const System& system = session.system();
   if (!isVariableName(args[1])) args.fail(1, "a fix ID of letters, digits and _");
   if (!system.groups.bit(args[2])) args.fail(2, "an existing group (see group)");
-  const Registry& registry = session.registry();
-  const Entry* style = registry.find(EntryKind::FixStyle, args[3]);
-  if (!style) {
-    args.failWith(3, fmt::format("unknown fix style '{}'{}", args[3],
-                                 registry.suggestion(EntryKind::FixStyle, args[3])));
-  }
+  const Entry& style = findStyle(session, args, EntryKind::FixStyle, 3);
   if (const Fix* existing = system.findFix(args[1]); existing && existing->style() != args[3]) {
     args.failWith(1, fmt::format("fix ID '{}' is already a {} fix; unfix it first", args[1],
                                  existing->style()));
   }
-  style->run(session, args.withContext("fix " + args[3]));
+  runStyle(session, args, style, 3);
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/style_lookup.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -10,13 +11,8 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, -1, "a pair style and its arguments");
-  const Registry& registry = session.registry();
-  const Entry* style = registry.find(EntryKind::PairStyle, args[1]);
-  if (!style) {
-    args.failWith(1, fmt::format("unknown pair style '{}'{}", args[1],
-                                 registry.suggestion(EntryKind::PairStyle, args[1])));
-  }
-  style->run(session, args.withContext("pair_style " + args[1]));
+  const Entry& style = findStyle(session, args, EntryKind::PairStyle, 1);
+  runStyle(session, args, style, 1);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "commands/style_lookup.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -24,13 +25,8 @@ void run(Session& session, const Args& args) {
     args.failWith(
         1, fmt::format("region ID '{}' is in use; delete it first (region {} delete)", id, id));
   }
-  const Registry& registry = session.registry();
-  const Entry* style = registry.find(EntryKind::RegionStyle, args[2]);
-  if (!style) {
-    args.failWith(2, fmt::format("unknown region style '{}'{}", args[2],
-                                 registry.suggestion(EntryKind::RegionStyle, args[2])));
-  }
-  style->run(session, args.withContext("region " + args[2]));
+  const Entry& style = findStyle(session, args, EntryKind::RegionStyle, 2);
+  runStyle(session, args, style, 2);
 }
 }  // namespace
 
