@@ -46,8 +46,9 @@ void run(Session& session, const Args& args) {
   s.box.defined = true;
   s.ntypes = static_cast<int>(ntypes);
   s.typeMass.assign(static_cast<size_t>(ntypes) + 1, 0.0);
-  session.log().message(fmt::format("Created orthogonal box = ({} {} {}) to ({} {} {})", p.lo.x(),
-                                    p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z()));
+  session.log().message(
+      fmt::format("Created orthogonal box = ({:.10g} {:.10g} {:.10g}) to ({:.10g} {:.10g} {:.10g})",
+                  p.lo.x(), p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z()));
 }
 }  // namespace
 

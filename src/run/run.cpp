@@ -7,6 +7,7 @@
 
 #include "app/session.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "output/thermo.h"
 #include "run/neighbor_manager.h"
 #include "run/run_checks.h"
@@ -134,6 +135,13 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk) {
   const std::int64_t startStep = system_.step;
   const double startTime = system_.time;
   for (std::int64_t k = 0; k < steps; ++k) {
+    if (interruptRequested.exchange(false)) {
+      log.clearProgress();
+      throw RunError(
+          fmt::format("run: interrupted (Ctrl-C) after {} of {} steps; the state is "
+                      "that of step {}",
+                      k, steps, system_.step));
+    }
     lastGood = system_.particles;
     const std::int64_t stepBefore = system_.step;
     const double timeBefore = system_.time, dtBefore = system_.dt;

@@ -15,6 +15,7 @@
 
 #include "app/session.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "shell/completion.h"
 #include "shell/interpreter.h"
 #include "shell/words.h"
@@ -23,6 +24,7 @@ namespace sph {
 
 namespace {
 Session* gSession = nullptr;  // readline's callbacks are plain functions
+volatile std::sig_atomic_t gInReadline = 0;
 Completion gCompletion;
 
 char* nextCandidate(const char* /*text*/, int state) {
@@ -41,8 +43,13 @@ char** completeLine(const char* text, int start, int /*end*/) {
   return rl_completion_matches(text, nextCandidate);
 }
 
-// Ctrl-C at the prompt throws away what was typed and shows a fresh prompt.
+// Ctrl-C at the prompt throws away what was typed and shows a fresh prompt; during a command
+// it asks a run to stop after the current step.
 void clearLineOnInterrupt(int) {
+  if (!gInReadline) {
+    interruptRequested = true;
+    return;
+  }
   rl_crlf();
   rl_replace_line("", 0);
   rl_on_new_line();
@@ -69,6 +76,7 @@ int runInteractiveShell(Session& session) {
 
   int status = 0;
   while (true) {
+    gInReadline = 1;
     char* first = readline("sph> ");
     if (!first) {  // Ctrl-D
       std::fputc('\n', stdout);
@@ -91,6 +99,7 @@ int runInteractiveShell(Session& session) {
       line += more;
       std::free(more);
     }
+    gInReadline = 0;
     if (line.find_first_not_of(" \t") != std::string::npos) {
       HIST_ENTRY* last =
           history_length > 0 ? history_get(history_base + history_length - 1) : nullptr;
@@ -100,6 +109,7 @@ int runInteractiveShell(Session& session) {
         history_truncate_file(history.c_str(), 2000);
       }
     }
+    interruptRequested = false;
     try {
       session.interpreter().executeTerminalLine(line);
     } catch (const LocatedError& e) {

@@ -434,3 +434,35 @@ TEST_CASE("interactive: quit ends sph with its status", "[interactive]") {
     CHECK(t.waitForExit() == 0);
   }
 }
+
+TEST_CASE("interactive: Ctrl-C during a run stops it after a step and the prompt returns",
+          "[interactive]") {
+  TempDir dir;
+  dir.write("scene.sph",
+            "dimension 2\nboundary f f p\natom_style sph\nlattice sq 0.001 origin 0.5 0.5 0\n"
+            "region box block -4 64 -4 64 -0.5 0.5\ncreate_box 1 box\n"
+            "region water block 0 60 0 60 INF INF\ncreate_atoms 1 region water\n"
+            "pair_style sph wendland 0.0013\npair_coeff * *\nset group all mass auto 1000\n"
+            "fix eos all sph/pressure Tait 1.12e5 1000 7\nfix move all nve/sph\n"
+            "timestep 1e-6\nthermo 0\n");
+  TmuxSph t(dir);
+  REQUIRE(t.waitForPrompt(1));
+  REQUIRE(t.command("include scene.sph"));
+  t.type("run 100000000");
+  t.press("Enter");
+  // Wait until the run has started (its set-up line), then interrupt it.
+  REQUIRE(t.waitFor([](const auto& l) {
+    for (const auto& line : l) {
+      if (line.rfind("Setting up run", 0) == 0) return true;
+    }
+    return false;
+  }));
+  t.press("C-c");
+  const bool back = t.waitForPrompt(3);
+  SCREEN_INFO(t);
+  REQUIRE(back);
+  const std::string all = t.screen();
+  CHECK(all.find("ERROR: run: interrupted (Ctrl-C) after ") != std::string::npos);
+  REQUIRE(t.command("print $(step>0)"));
+  CHECK(t.countLines("1") == 1);
+}
