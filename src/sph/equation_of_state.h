@@ -26,7 +26,9 @@ inline PressureState evaluateEos(const EosParams& eos, double rho, double e) {
   switch (eos.kind) {
     case EosKind::Tait: {
       const double ratio = rho / eos.rho0;
-      const double powered = std::pow(ratio, eos.gamma);
+      // γ = 7 (water) by multiplication: std::pow is a visible share of a step.
+      const double r2 = ratio * ratio;
+      const double powered = eos.gamma == 7.0 ? r2 * r2 * r2 * ratio : std::pow(ratio, eos.gamma);
       return {eos.B * (powered - 1.0) + eos.p0,
               std::sqrt(eos.B * eos.gamma / eos.rho0 * powered / ratio)};
     }

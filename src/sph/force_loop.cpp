@@ -78,9 +78,11 @@ void pairLoop(const LoopData& d) {
       }
       if constexpr (artVisc) {
         // Monaghan (1992) eq. (4.1)-(4.2), for approaching pairs only.
+        // With D = r² + η²: Π = (−α c h vr D + β h² vr²) · 2 / (D² (ρa + ρb)), one division.
         if (vr < 0.0) {
-          const double mu = d.h * vr / (r2 + d.eta2);
-          scalar += (-d.alpha * d.cab * mu + d.beta * mu * mu) / (0.5 * (rhoa + rho[b]));
+          const double D = r2 + d.eta2, hv = d.h * vr;
+          scalar +=
+              2.0 * (-d.alpha * d.cab * hv * D + d.beta * hv * hv) / (D * D * (rhoa + rho[b]));
         }
       }
       if constexpr (energy) de += 0.5 * mb * scalar * F * vr;
