@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/nearest_name.h"
@@ -86,8 +87,10 @@ std::string registryListing(const Registry& registry) {
   std::string out;
   for (EntryKind kind : {EntryKind::Command, EntryKind::PairStyle, EntryKind::FixStyle,
                          EntryKind::RegionStyle, EntryKind::DumpStyle, EntryKind::ComputeStyle}) {
-    const auto entries = registry.entries(kind);
+    auto entries = registry.entries(kind);
     if (entries.empty()) continue;
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry* a, const Entry* b) { return a->name < b->name; });
     out += fmt::format("\n{}s:\n", entryKindName(kind));
     for (const auto* e : entries) out += fmt::format("  {:<22} {}\n", e->name, e->summary);
   }
