@@ -12,11 +12,10 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  const std::int64_t n = args.integer(3, "N, the number of regions (>= 2)");
-  if (n < 2 || n > 1000) args.fail(3, "N, the number of regions (>= 2)");
+  RegionMembers members = regionMembers(session, args);
   IntersectParams p;
-  for (std::int64_t k = 0; k < n; ++k) p.members.push_back(findRegion(session, args, 4 + k));
-  p.sideIn = regionOptions(args, 4 + static_cast<size_t>(n)).sideIn;
+  p.members = std::move(members.members);
+  p.sideIn = members.sideIn;
   session.system().regions[args[1]] = std::make_shared<IntersectRegion>(std::move(p));
 }
 }  // namespace

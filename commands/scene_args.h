@@ -120,6 +120,23 @@ inline RegionOptions regionOptions(const Args& args, size_t first) {
   return o;
 }
 
+// `region ID union|intersect N ID1 ID2 ... [side in|out]`: the member regions and the side.
+struct RegionMembers {
+  std::vector<RegionPtr> members;
+  bool sideIn = true;
+};
+
+inline RegionMembers regionMembers(const Session& session, const Args& args) {
+  const std::int64_t n = args.integer(3, "N, the number of regions (>= 2)");
+  if (n < 2 || n > 1000) args.fail(3, "N, the number of regions (>= 2)");
+  RegionMembers m;
+  for (std::int64_t k = 0; k < n; ++k) {
+    m.members.push_back(findRegion(session, args, 4 + static_cast<size_t>(k)));
+  }
+  m.sideIn = regionOptions(args, 4 + static_cast<size_t>(n)).sideIn;
+  return m;
+}
+
 // A region bound: a number, or INF / -INF for an unbounded side. As in LAMMPS, the sign of
 // INF does not matter: it means -infinity for a lower bound and +infinity for an upper one.
 inline double bound(const Args& args, size_t i, bool lower, std::string_view what) {
