@@ -12,13 +12,18 @@ namespace {
 std::string describe(const Registry& registry, const Entry& e) {
   std::string out = fmt::format("{} ({}): {}\n\nusage: {}\n\n{}\n", e.name, entryKindName(e.kind),
                                 e.summary, e.usage, e.help);
-  // A command that names styles lists them.
+  // A command that names styles lists them; when there are only a few (pair_style), their
+  // whole help follows, so `help pair_style` explains every keyword.
   for (EntryKind kind : {EntryKind::PairStyle, EntryKind::FixStyle, EntryKind::RegionStyle,
                          EntryKind::DumpStyle, EntryKind::ComputeStyle}) {
     if (e.kind != EntryKind::Command || styleCommand(kind) != e.name) continue;
+    const auto styles = registry.entries(kind);
     out += fmt::format("\n{}s (help {} STYLE):\n", entryKindName(kind), e.name);
-    for (const auto* style : registry.entries(kind)) {
+    for (const auto* style : styles) {
       out += fmt::format("  {:<22} {}\n", style->name, style->summary);
+    }
+    if (styles.size() <= 2) {
+      for (const auto* style : styles) out += "\n" + describe(registry, *style);
     }
   }
   return out;
