@@ -12,11 +12,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  static const char* const what[] = {"XLO, a number or INF", "XHI, a number or INF",
-                                     "YLO, a number or INF", "YHI, a number or INF",
-                                     "ZLO, a number or INF", "ZHI, a number or INF"};
-  double value[6];
-  for (size_t k = 0; k < 6; ++k) value[k] = bound(args, 3 + k, k % 2 == 0, what[k]);
+  const std::array<double, 6> value = blockBounds(args, 3);
   for (size_t d = 0; d < 3; ++d) {
     if (value[2 * d] > value[2 * d + 1]) {
       args.fail(4 + 2 * d, fmt::format("{}HI >= {}LO", "XYZ"[d], "XYZ"[d]));

@@ -5,6 +5,7 @@
 // Every helper throws the usual InputError pointing at the offending word.
 #include <fmt/format.h>
 
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <limits>
@@ -146,6 +147,16 @@ inline double bound(const Args& args, size_t i, bool lower, std::string_view wha
                  : std::numeric_limits<double>::infinity();
   }
   return args.real(i, what);
+}
+
+// XLO XHI YLO YHI ZLO ZHI from word `first` on (block and prism), each a number or INF.
+inline std::array<double, 6> blockBounds(const Args& args, size_t first) {
+  static const char* const what[] = {"XLO, a number or INF", "XHI, a number or INF",
+                                     "YLO, a number or INF", "YHI, a number or INF",
+                                     "ZLO, a number or INF", "ZHI, a number or INF"};
+  std::array<double, 6> value{};
+  for (size_t k = 0; k < 6; ++k) value[k] = bound(args, first + k, k % 2 == 0, what[k]);
+  return value;
 }
 
 // A value given per particle: a number, or v_NAME of a variable (an atom-style one is

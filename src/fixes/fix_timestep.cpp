@@ -34,7 +34,7 @@ void FixCheckTimestepSph::check(RunContext& context) {
   const System& s = context.system;
   const TimestepLimit limit = timestepLimit(s);
   const bool acoustic = limit.acoustic <= limit.force;
-  const double stable = std::min({limit.acoustic, limit.force, 0.125 * limit.viscous / 1.0});
+  const double stable = limit.stable(1.0);
   const size_t i = acoustic ? limit.acousticParticle : limit.forceParticle;
   const std::string cause =
       stable == 0.125 * limit.viscous ? fmt::format("the viscous condition h^2/(8 nu)")

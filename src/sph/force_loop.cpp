@@ -120,28 +120,27 @@ LoopFunction selectLoop(unsigned terms) {
   return table[terms];
 }
 
-// Σ_b m_b W_ab and Σ_b (m_b/ρ_b) W_ab over the list, self included.
-template <typename Kernel>
-void kernelSums(const Particles& P, const NeighborList& list, double h, std::uint32_t groupBit,
-                std::vector<double>& massSum, std::vector<double>& volumeSum) {
+// New densities of the group's owned particles from kernel sums over the list, self
+// included: Σ_b m_b W_ab, divided for Shepard by Σ_b (m_b/ρ_b) W_ab (only computed then).
+// All are computed from the old densities before any is replaced.
+template <typename Kernel, bool Shepard>
+void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uint32_t groupBit) {
   const Kernel kernel(h);
   const double w0 = kernel.W(0.0);
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  massSum.assign(P.owned(), 0.0);
-  volumeSum.assign(P.owned(), 0.0);
+  std::vector<double> rho(P.rho.begin(), P.rho.begin() + n);
 #pragma omp parallel for schedule(dynamic, 128)
   for (std::int64_t a = 0; a < n; ++a) {
     if (!(P.groupMask[a] & groupBit)) continue;
-    double m = P.mass[a] * w0, vol = P.mass[a] / P.rho[a] * w0;
+    double m = P.mass[a] * w0, volume = Shepard ? P.mass[a] / P.rho[a] * w0 : 0.0;
     for (const std::uint32_t* it = list.begin(a); it != list.end(a); ++it) {
-      const double r = (P.x[a] - P.x[*it]).norm();
-      const double w = kernel.W(r);
+      const double w = kernel.W((P.x[a] - P.x[*it]).norm());
       m += P.mass[*it] * w;
-      vol += P.mass[*it] / P.rho[*it] * w;
+      if constexpr (Shepard) volume += P.mass[*it] / P.rho[*it] * w;
     }
-    massSum[a] = m;
-    volumeSum[a] = vol;
+    rho[a] = Shepard ? m / volume : m;
   }
+  std::copy(rho.begin(), rho.end(), P.rho.begin());
 }
 }  // namespace
 
@@ -179,24 +178,16 @@ void computePairForces(Particles& P, const NeighborList& list, const PairSphPara
 
 void summationDensity(Particles& P, const NeighborList& list, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit) {
-  std::vector<double> massSum, volumeSum;
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
-    kernelSums<std::decay_t<decltype(kernel)>>(P, list, pair.h, groupBit, massSum, volumeSum);
+    kernelSumDensity<std::decay_t<decltype(kernel)>, false>(P, list, pair.h, groupBit);
   });
-  for (size_t a = 0; a < P.owned(); ++a) {
-    if (P.groupMask[a] & groupBit) P.rho[a] = massSum[a];
-  }
 }
 
 void shepardDensity(Particles& P, const NeighborList& list, const PairSphParams& pair,
                     int dimension, std::uint32_t groupBit) {
-  std::vector<double> massSum, volumeSum;
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
-    kernelSums<std::decay_t<decltype(kernel)>>(P, list, pair.h, groupBit, massSum, volumeSum);
+    kernelSumDensity<std::decay_t<decltype(kernel)>, true>(P, list, pair.h, groupBit);
   });
-  for (size_t a = 0; a < P.owned(); ++a) {
-    if (P.groupMask[a] & groupBit) P.rho[a] = massSum[a] / volumeSum[a];
-  }
 }
 
 }  // namespace sph
