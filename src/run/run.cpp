@@ -31,7 +31,7 @@ class Runner {
   void setup();
   void computeForces(RunContext& context);
   void step(RunContext& context);
-  void output(RunContext& context, bool force);
+  void output(bool force);
   void writeDumps();
   void showProgress(std::int64_t done, std::int64_t total);
 
@@ -87,7 +87,7 @@ void Runner::writeDumps() {
   }
 }
 
-void Runner::output(RunContext&, bool force) {
+void Runner::output(bool force) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.cpuSeconds = seconds;
   stats_.neighborPairs = static_cast<double>(neighbors_.list().pairs());
@@ -129,7 +129,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk) {
         neighbors_.list().cutoff(), neighbors_.skin(), omp_get_max_threads()));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
-  output(context, firstChunk);
+  output(firstChunk);
 
   Particles lastGood;
   const std::int64_t startStep = system_.step;
@@ -156,7 +156,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk) {
     stats_.stepsPerSecond =
         static_cast<double>(k + 1) /
         std::max(1e-12, std::chrono::duration<double>(Clock::now() - start_).count());
-    output(context, lastChunk && k + 1 == steps);
+    output(lastChunk && k + 1 == steps);
     showProgress(k + 1, steps);
   }
   log.clearProgress();
