@@ -20,6 +20,14 @@ pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 
 # -Wno-restrict: GCC 12 reports false positives in std::string concatenation (GCC PR 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
+# The pair loop is written for the vectoriser: let it use the whole instruction set of the
+# machine that builds it (AVX-512 on the machines we run on) and a square root without errno.
+# Turn SPH_NATIVE off to build a binary for other machines.
+option(SPH_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+if(SPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-fno-math-errno)
 
 # The engine and shell as a library: everything under src/ but main.cpp.
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)

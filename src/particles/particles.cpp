@@ -27,8 +27,7 @@ void compact(std::vector<T>& field, const std::vector<bool>& remove) {
 template <typename F>
 void forEachField(Particles& P, F&& f) {
   f(P.id), f(P.type), f(P.groupMask), f(P.x), f(P.v), f(P.mass), f(P.rho), f(P.e), f(P.f), f(P.p),
-      f(P.drho), f(P.de), f(P.soundSpeed), f(P.pOverRho2), f(P.tensileR), f(P.vHalf), f(P.rhoHalf),
-      f(P.eHalf);
+      f(P.drho), f(P.de), f(P.soundSpeed), f(P.vHalf), f(P.rhoHalf), f(P.eHalf);
 }
 }  // namespace
 
@@ -48,7 +47,7 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
   v[i] = vHalf[i] = f[i] = Vec3::Zero();
   mass[i] = newMass;
   rho[i] = rhoHalf[i] = newRho;
-  p[i] = e[i] = eHalf[i] = drho[i] = de[i] = soundSpeed[i] = pOverRho2[i] = tensileR[i] = 0.0;
+  p[i] = e[i] = eHalf[i] = drho[i] = de[i] = soundSpeed[i] = 0.0;
   return owned_++;
 }
 
@@ -91,8 +90,6 @@ void Particles::refreshGhosts() {
     type[g] = type[s];
     groupMask[g] = groupMask[s];
     soundSpeed[g] = soundSpeed[s];
-    pOverRho2[g] = pOverRho2[s];
-    tensileR[g] = tensileR[s];
   }
 }
 

@@ -24,8 +24,6 @@ class Particles {
   std::vector<double> p;           // pressure from the equation of state
   std::vector<double> drho, de;    // time derivatives of rho and e (owned)
   std::vector<double> soundSpeed;  // c from the equation of state
-  std::vector<double> pOverRho2;   // P/rho^2, once per particle, never per pair
-  std::vector<double> tensileR;    // Monaghan (2000) R_a = eps |P|/rho^2 where P < 0
   // Integrator scratch: the half-step state of the kick-drift-kick scheme (owned).
   std::vector<Vec3> vHalf;
   std::vector<double> rhoHalf, eHalf;

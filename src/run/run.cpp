@@ -47,6 +47,7 @@ class Runner {
   System& system_;
   NeighborManager neighbors_;
   PhysicsConfig config_;
+  PairArrays pairArrays_;
   double deltaP_ = 0.0;
   RunStats stats_;
   Clock::time_point start_, lastProgress_;
@@ -67,9 +68,9 @@ void Runner::computeForces(RunContext& context) {
   Particles& P = system_.particles;
   for (const auto& fix : system_.fixes) fix->updateDensity(context);
   for (const auto& fix : system_.fixes) fix->preForce(context);
-  preparePairQuantities(P, *system_.pair);
   P.refreshGhosts();
-  computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_);
+  computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
+                    pairArrays_);
   for (const auto& fix : system_.fixes) fix->postForce(context);
 }
 

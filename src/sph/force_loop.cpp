@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "sph/kernels.h"
+#include "sph/pair_arrays.h"
 
 namespace sph {
 
@@ -22,8 +23,9 @@ enum Term : unsigned {
 };
 
 struct LoopData {
-  Particles& P;
+  const PairArrays& A;
   const NeighborList& list;
+  Particles& P;  // receives f, drho and de of the owned particles
   double h;
   // artVisc
   double alpha, beta, cab, eta2;
@@ -35,55 +37,71 @@ struct LoopData {
   double delta;
 };
 
-template <typename Kernel, unsigned Terms>
+// The neighbour loop is written for the compiler's vectoriser: plain doubles from separate
+// arrays (gathers by neighbour index), no branches (a pair beyond 2h, which the list holds
+// within its skin, gets F = 0 and so contributes nothing; approaching/receding is a select),
+// and sums as OpenMP simd reductions. Each owned particle sums over its full list and writes
+// only itself, so threads never race and the result does not depend on the thread count.
+template <int Dim, typename Kernel, unsigned Terms>
 void pairLoop(const LoopData& d) {
   constexpr bool artVisc = Terms & kArtVisc, tensCorr = Terms & kTensCorr,
                  laminar = Terms & kLaminar, continuity = Terms & kContinuity,
                  energy = Terms & kEnergy, diffusion = Terms & kDiffusion;
   constexpr bool needVelocity = artVisc || laminar || continuity || energy;
+  constexpr bool z = Dim == 3;
   const Kernel kernel(d.h);
   const double cut2 = 4.0 * d.h * d.h;
   const double laminarEta2 = 0.01 * d.h * d.h;
-  Particles& P = d.P;
-  const Vec3* x = P.x.data();
-  const Vec3* v = P.v.data();
-  const double* mass = P.mass.data();
-  const double* rho = P.rho.data();
-  const double* pr = P.pOverRho2.data();
-  const double* R = P.tensileR.data();
-  const double* c = P.soundSpeed.data();
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  // Monaghan (1992) eq. (4.1)-(4.2) with D = r² + η² and μ = h vr/D:
+  //   Π = (−α c μ + β μ²)/ρ̄ = 2 (avLinear vr D + avQuadratic vr²)/(D² (ρa + ρb)), one division.
+  const double avLinear = -d.alpha * d.cab * d.h, avQuadratic = d.beta * d.h * d.h;
+  // Local copies: the vectoriser does not treat loads through `d` as loop invariants.
+  const double eta2 = d.eta2, invWdp = d.invWdp, nu = d.nu, deltaH = d.delta * d.h;
+  const PairArrays& A = d.A;
+  const double *x0 = A.x[0].data(), *x1 = A.x[1].data(), *x2 = z ? A.x[2].data() : nullptr;
+  const double *v0 = needVelocity ? A.v[0].data() : nullptr,
+               *v1 = needVelocity ? A.v[1].data() : nullptr,
+               *v2 = needVelocity && z ? A.v[2].data() : nullptr;
+  const double *rho = A.rho.data(), *mass = A.mass.data(), *pr = A.pOverRho2.data();
+  const double* R = tensCorr ? A.tensileR.data() : nullptr;
+  const double* c = diffusion ? A.soundSpeed.data() : nullptr;
+  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
 
-#pragma omp parallel for schedule(dynamic, 128)
+  // firstprivate: a shared kernel object is read through a pointer in the outlined parallel
+  // region, and GCC then leaves the neighbour loop scalar.
+#pragma omp parallel for schedule(dynamic, 256) firstprivate(kernel)
   for (std::int64_t a = 0; a < n; ++a) {
-    const Vec3 xa = x[a];
-    const Vec3 va = v[a];
-    const double rhoa = rho[a], pra = pr[a];
-    Vec3 acc = Vec3::Zero();
-    double drho = 0.0, de = 0.0;
-    for (const std::uint32_t* it = d.list.begin(a); it != d.list.end(a); ++it) {
-      const std::uint32_t b = *it;
-      const Vec3 xab = xa - x[b];
-      const double r2 = xab.squaredNorm();
-      if (r2 >= cut2) continue;
+    const double xa0 = x0[a], xa1 = x1[a], xa2 = z ? x2[a] : 0.0;
+    const double va0 = needVelocity ? v0[a] : 0.0, va1 = needVelocity ? v1[a] : 0.0,
+                 va2 = needVelocity && z ? v2[a] : 0.0;
+    const double rhoa = rho[a], pra = pr[a], Ra = tensCorr ? R[a] : 0.0,
+                 ca = diffusion ? c[a] : 0.0;
+    double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+    const std::uint32_t* neighbor = d.list.begin(a);
+    const std::int64_t count = d.list.end(a) - neighbor;
+#pragma omp simd reduction(+ : f0, f1, f2, drho, de)
+    for (std::int64_t k = 0; k < count; ++k) {
+      const std::uint32_t b = neighbor[k];
+      const double dx0 = xa0 - x0[b], dx1 = xa1 - x1[b], dx2 = z ? xa2 - x2[b] : 0.0;
+      const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
       const double r = std::sqrt(r2);
-      const double F = kernel.gradFactor(r);
+      // ∇_a W_ab = F x_ab.
+      const double F = r2 < cut2 ? kernel.gradFactorInside(r) : 0.0;
       const double mb = mass[b];
       double scalar = pra + pr[b];
-      [[maybe_unused]] Vec3 vab;
-      [[maybe_unused]] double vr = 0.0, Pi = 0.0;
+      double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
       if constexpr (needVelocity) {
-        vab = va - v[b];
-        vr = vab.dot(xab);
+        dv0 = va0 - v0[b], dv1 = va1 - v1[b];
+        if constexpr (z) dv2 = va2 - v2[b];
+        vr = dv0 * dx0 + dv1 * dx1 + (z ? dv2 * dx2 : 0.0);
       }
       if constexpr (artVisc) {
-        // Monaghan (1992) eq. (4.1)-(4.2), for approaching pairs only.
-        // With D = r² + η²: Π = (−α c h vr D + β h² vr²) · 2 / (D² (ρa + ρb)), one division.
-        if (vr < 0.0) {
-          const double D = r2 + d.eta2, hv = d.h * vr;
-          Pi = 2.0 * (-d.alpha * d.cab * hv * D + d.beta * hv * hv) / (D * D * (rhoa + rho[b]));
-          scalar += Pi;
-        }
+        // For approaching pairs only.
+        const double D = r2 + eta2;
+        const double candidate =
+            2.0 * (avLinear * vr * D + avQuadratic * vr * vr) / (D * D * (rhoa + rho[b]));
+        Pi = vr < 0.0 ? candidate : 0.0;
+        scalar += Pi;
       }
       // de_a/dt = Σ_b m_b (P_a/ρ_a² + Π_ab/2) v_ab·∇_a W_ab: the pressure work is P_a/ρ_a² times
       // the particle's own dρ_a/dt (first law de = P/ρ² dρ; Monaghan 1992; Price 2012, J. Comput.
@@ -93,36 +111,39 @@ void pairLoop(const LoopData& d) {
       // (share/validation/strong_shock: p < 0 within 7 steps).
       if constexpr (energy) de += mb * (pra + 0.5 * Pi) * F * vr;
       if constexpr (tensCorr) {
-        // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4.
-        const double f = kernel.W(r) * d.invWdp;
-        const double f2 = f * f;
-        scalar += (R[a] + R[b]) * f2 * f2;
+        // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4 (F = 0 beyond 2h).
+        const double f = kernel.WInside(r) * invWdp;
+        const double fSquared = f * f;
+        scalar += (Ra + R[b]) * fSquared * fSquared;
       }
-      acc -= (mb * scalar * F) * xab;
+      const double pressure = mb * scalar * F;
+      f0 -= pressure * dx0, f1 -= pressure * dx1;
+      if constexpr (z) f2 -= pressure * dx2;
       if constexpr (laminar) {
-        acc += (mb * d.nu * (rhoa + rho[b]) / (rhoa * rho[b]) * F * r2 / (r2 + laminarEta2)) * vab;
+        const double l = mb * nu * (rhoa + rho[b]) / (rhoa * rho[b]) * F * r2 / (r2 + laminarEta2);
+        f0 += l * dv0, f1 += l * dv1;
+        if constexpr (z) f2 += l * dv2;
       }
       if constexpr (continuity) drho += mb * F * vr;
-      if constexpr (diffusion) {
-        drho += 2.0 * d.delta * d.h * 0.5 * (c[a] + c[b]) * (rhoa - rho[b]) * F * mb / rho[b];
-      }
+      // 2 δ h c̄_ab (ρ_a − ρ_b) F m_b/ρ_b with c̄_ab = (c_a + c_b)/2.
+      if constexpr (diffusion) drho += deltaH * (ca + c[b]) * (rhoa - rho[b]) * F * mb / rho[b];
     }
-    P.f[a] = mass[a] * acc;
-    if constexpr (continuity || diffusion) P.drho[a] = drho;
-    if constexpr (energy) P.de[a] = de;
+    d.P.f[a] = mass[a] * Vec3(f0, f1, f2);
+    if constexpr (continuity || diffusion) d.P.drho[a] = drho;
+    if constexpr (energy) d.P.de[a] = de;
   }
 }
 
 using LoopFunction = void (*)(const LoopData&);
 
-template <typename Kernel, size_t... I>
+template <int Dim, typename Kernel, size_t... I>
 constexpr std::array<LoopFunction, kAllTerms> loopTable(std::index_sequence<I...>) {
-  return {&pairLoop<Kernel, static_cast<unsigned>(I)>...};
+  return {&pairLoop<Dim, Kernel, static_cast<unsigned>(I)>...};
 }
 
-template <typename Kernel>
+template <int Dim, typename Kernel>
 LoopFunction selectLoop(unsigned terms) {
-  static constexpr auto table = loopTable<Kernel>(std::make_index_sequence<kAllTerms>{});
+  static constexpr auto table = loopTable<Dim, Kernel>(std::make_index_sequence<kAllTerms>{});
   return table[terms];
 }
 
@@ -150,19 +171,12 @@ void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uin
 }
 }  // namespace
 
-void preparePairQuantities(Particles& P, const PairSphParams& pair) {
-  const double epsilon = pair.tensCorr ? pair.tensCorr->epsilon : 0.0;
-  for (size_t a = 0; a < P.owned(); ++a) {
-    const double rho2 = P.rho[a] * P.rho[a];
-    P.pOverRho2[a] = P.p[a] / rho2;
-    P.tensileR[a] = P.p[a] < 0.0 ? epsilon * -P.p[a] / rho2 : 0.0;
-  }
-}
-
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
-                       const PhysicsConfig& config, int dimension, double deltaP) {
+                       const PhysicsConfig& config, int dimension, double deltaP,
+                       PairArrays& arrays) {
   unsigned terms = 0;
-  LoopData data{P, list, pair.h, 0, 0, 0, 0, 0, 0, 0};
+  PairArrays::Needs needs;
+  LoopData data{arrays, list, P, pair.h, 0, 0, 0, 0, 0, 0, 0};
   if (pair.artVisc) {
     terms |= kArtVisc;
     data.alpha = pair.artVisc->alpha, data.beta = pair.artVisc->beta;
@@ -171,15 +185,27 @@ void computePairForces(Particles& P, const NeighborList& list, const PairSphPara
   if (pair.tensCorr) {
     terms |= kTensCorr;
     data.invWdp = 1.0 / kernelValue(pair.kernel, dimension, pair.h, deltaP);
+    needs.tensile = true, needs.tensileEpsilon = pair.tensCorr->epsilon;
   }
   if (pair.laminarVisc) terms |= kLaminar, data.nu = pair.laminarVisc->nu;
   if (config.continuity) terms |= kContinuity;
   if (config.energy) terms |= kEnergy;
-  if (config.diffusionDelta) terms |= kDiffusion, data.delta = *config.diffusionDelta;
+  if (config.diffusionDelta) {
+    terms |= kDiffusion, data.delta = *config.diffusionDelta;
+    needs.soundSpeed = true;
+  }
+  needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
+  arrays.pack(P, dimension, needs);
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
-    selectLoop<Kernel>(terms)(data);
+    selectLoop<Kernel::dimension, Kernel>(terms)(data);
   });
+}
+
+void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
+                       const PhysicsConfig& config, int dimension, double deltaP) {
+  PairArrays arrays;
+  computePairForces(P, list, pair, config, dimension, deltaP, arrays);
 }
 
 void summationDensity(Particles& P, const NeighborList& list, const PairSphParams& pair,

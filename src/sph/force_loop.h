@@ -1,15 +1,11 @@
 #pragma once
 #include "neighbor/neighbor_list.h"
 #include "particles/particles.h"
+#include "sph/pair_arrays.h"
 #include "sph/pair_sph_params.h"
 #include "sph/physics_config.h"
 
 namespace sph {
-
-// Per-particle quantities the pair loop reads instead of computing them per pair:
-// P/ρ² and Monaghan's (2000) R_a = ε |P_a|/ρ_a² for P_a < 0 (else 0). Owned particles only;
-// refresh the ghosts afterwards.
-void preparePairQuantities(Particles& particles, const PairSphParams& pair);
 
 // The one SPH pair loop. For every owned particle a, with ∇_a W_ab = F(r) x_ab:
 //   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab + R f_ab^4) ∇_a W_ab     (Monaghan 1992)
@@ -19,7 +15,13 @@ void preparePairQuantities(Particles& particles, const PairSphParams& pair);
 //   de_a/dt = Σ_b m_b (P_a/ρ_a² + ½ Π_ab) v_ab·∇_a W_ab                    (Monaghan 1992)
 // Writes f = m a (N), drho and de of owned particles. Specialised at compile time for the
 // dimension, the kernel and each switched-on term; chosen once per call.
-// `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given).
+// `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given). Reads x, v,
+// ρ, P, c and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
+// run keeps from step to step so that they are allocated once.
+void computePairForces(Particles& particles, const NeighborList& neighbors,
+                       const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                       double deltaP, PairArrays& arrays);
+// The same with arrays of its own (tests, one-off evaluations).
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP);

@@ -15,6 +15,7 @@ namespace sph {
 // with σ = 10/(7π) in 2D and 1/π in 3D.
 template <int Dim>
 struct CubicSplineKernel {
+  static constexpr int dimension = Dim;
   double h, invH, norm;
   explicit CubicSplineKernel(double smoothing)
       : h(smoothing),
@@ -36,6 +37,18 @@ struct CubicSplineKernel {
     if (q < 2.0) return -scale * 0.75 * (2.0 - q) * (2.0 - q) / q;
     return 0.0;
   }
+  // The same for 0 < r < 2h, written as selects without branches so that the pair loop
+  // vectorises (both pieces are computed; the unused one is discarded).
+  double WInside(double r) const {
+    const double q = r * invH, s = 2.0 - q;
+    const double inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q, outer = 0.25 * s * s * s;
+    return norm * (q < 1.0 ? inner : outer);
+  }
+  double gradFactorInside(double r) const {
+    const double q = r * invH, s = 2.0 - q;
+    const double inner = -3.0 + 2.25 * q, outer = -0.75 * s * s / q;
+    return norm * invH * invH * (q < 1.0 ? inner : outer);
+  }
 };
 
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012 table 1), support 2h, q = r/h:
@@ -43,6 +56,7 @@ struct CubicSplineKernel {
 // dW/dq = -5 q (1 - q/2)³, so (1/r) dW/dr = -5 α_d/h² (1 - q/2)³ has no 1/q singularity.
 template <int Dim>
 struct WendlandKernel {
+  static constexpr int dimension = Dim;
   double h, invH, norm;
   explicit WendlandKernel(double smoothing)
       : h(smoothing),
@@ -61,6 +75,15 @@ struct WendlandKernel {
     const double q = r * invH;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
+    return -5.0 * norm * invH * invH * t * t * t;
+  }
+  // The same for r < 2h, without the range check (the pair loop masks r < 2h itself).
+  double WInside(double r) const {
+    const double q = r * invH, t = 1.0 - 0.5 * q, t2 = t * t;
+    return norm * t2 * t2 * (2.0 * q + 1.0);
+  }
+  double gradFactorInside(double r) const {
+    const double t = 1.0 - 0.5 * r * invH;
     return -5.0 * norm * invH * invH * t * t * t;
   }
 };

@@ -29,7 +29,6 @@ struct Pair {
     params.h = 0.0013;
   }
   void compute() {
-    preparePairQuantities(P, params);
     list.build(P, 2, 2 * params.h, {}, 0);
     computePairForces(P, list, params, config, 2, deltaP);
   }

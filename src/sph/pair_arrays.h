@@ -1,0 +1,29 @@
+#pragma once
+#include <array>
+#include <vector>
+
+#include "particles/particles.h"
+
+namespace sph {
+
+// What the pair loop reads, one contiguous array of doubles per field and component for owned
+// and ghost particles alike, packed once per force evaluation. Separate component arrays let
+// the compiler vectorise the neighbour loop (one gather per field and lane), a 2D scene packs
+// and reads no z, and the per-particle quantities P/ρ² and Monaghan's R are computed here once
+// per particle instead of once per pair.
+struct PairArrays {
+  std::array<std::vector<double>, 3> x, v;
+  std::vector<double> rho, mass;
+  std::vector<double> pOverRho2;   // P/ρ²
+  std::vector<double> tensileR;    // Monaghan (2000) R = ε |P|/ρ² where P < 0, else 0
+  std::vector<double> soundSpeed;  // c, for δ-SPH's c̄_ab
+
+  struct Needs {
+    bool velocity = false, tensile = false, soundSpeed = false;
+    double tensileEpsilon = 0.0;
+  };
+  // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed).
+  void pack(const Particles& particles, int dimension, const Needs& needs);
+};
+
+}  // namespace sph
