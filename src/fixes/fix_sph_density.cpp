@@ -16,6 +16,10 @@ std::string FixSphDensityKernelSum::describe() const {
                                   : fmt::format("sph/density/corr shepard every {}", every_);
 }
 
+void FixSphDensityKernelSum::contribute(PhysicsConfig& config) const {
+  config.neighborList = true;
+}
+
 void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   if (context.system.step % every_ != 0) return;
   Particles& P = context.system.particles;

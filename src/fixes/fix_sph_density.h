@@ -24,6 +24,7 @@ class FixSphDensityKernelSum : public Fix {
     return kind_ == Kind::Summation ? "sph/density/summation" : "sph/density/corr";
   }
   std::string describe() const override;
+  void contribute(PhysicsConfig& config) const override;
   void updateDensity(RunContext& context) override;
 
  private:

@@ -8,8 +8,13 @@
 
 #include "run/run_context.h"
 #include "sph/kernels.h"
+#include "sph/physics_config.h"
 
 namespace sph {
+
+void FixSphShift::contribute(PhysicsConfig& config) const {
+  config.neighborList = true;
+}
 
 std::string FixSphShift::describe() const {
   return fmt::format("sph/shift A = {} max = {} dx correct {}", A_, max_, correct_ ? "yes" : "no");

@@ -23,6 +23,7 @@ class FixSphShift : public Fix {
       : Fix(std::move(id), std::move(group), bit), A_(A), max_(maxFraction), correct_(correct) {}
   std::string style() const override { return "sph/shift"; }
   std::string describe() const override;
+  void contribute(PhysicsConfig& config) const override;
   void endOfStep(RunContext& context) override;
 
   static constexpr double kSurfaceKernelSum = 0.9;

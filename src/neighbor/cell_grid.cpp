@@ -5,23 +5,23 @@
 
 namespace sph {
 
-void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, double cellSize) {
+void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, const Vec3& cellSize) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (n > 0) lo = hi = x[0];
   for (size_t i = 1; i < n; ++i) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]);
-  double cell = cellSize;
-  const auto countCells = [&](double c) {
+  Vec3 cell = cellSize;
+  const auto countCells = [&](const Vec3& c) {
     double total = 1.0;
-    for (int d = 0; d < dimension; ++d) total *= std::floor((hi[d] - lo[d]) / c) + 1.0;
+    for (int d = 0; d < dimension; ++d) total *= std::floor((hi[d] - lo[d]) / c[d]) + 1.0;
     return total;
   };
   // At most ~4 cells per point (plus a floor for tiny systems).
   while (countCells(cell) > 4.0 * static_cast<double>(n) + 64.0) cell *= 2.0;
   lo_ = lo;
-  invCell_ = 1.0 / cell;
+  invCell_ = cell.cwiseInverse();
   dims_ = {1, 1, 1};
   for (int d = 0; d < dimension; ++d) {
-    dims_[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * invCell_)) + 1;
+    dims_[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * invCell_[d])) + 1;
   }
   const size_t cells = static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2];
   cellIndex_.resize(n);
@@ -38,12 +38,14 @@ void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, double
 }
 
 std::array<int, 3> CellGrid::cellOf(const Vec3& p) const {
-  std::array<int, 3> c{0, 0, 0};
-  for (int d = 0; d < 3; ++d) {
-    if (dims_[d] == 1) continue;
-    c[d] = std::clamp(static_cast<int>((p[d] - lo_[d]) * invCell_), 0, dims_[d] - 1);
-  }
-  return c;
+  return {cellOf(p[0], 0), cellOf(p[1], 1), cellOf(p[2], 2)};
+}
+
+int CellGrid::cellOf(double value, int d) const {
+  if (dims_[d] == 1) return 0;
+  // Clamp in floating point first: a far value must not overflow the int conversion.
+  const double c = std::clamp((value - lo_[d]) * invCell_[d], 0.0, dims_[d] - 1.0);
+  return static_cast<int>(c);
 }
 
 }  // namespace sph

@@ -31,15 +31,22 @@ void NeighborManager::rebuild(System& system) {
   P.clearGhosts();
   wrapPeriodic(P, system.box, system.dimension);
   shrinkWrap(system);
-  // Reorder owned particles by cell so that neighbours are close in memory.
+  // Reorder owned particles as the runs sort them, so that neighbours are close in memory
+  // and, without ghosts, the pair loop's arrays are in particle order.
   CellGrid grid;
-  grid.build(P.x, P.owned(), system.dimension, cutoff);
-  P.permuteOwned(grid.order());
+  grid.build(P.x, P.owned(), system.dimension, NeighborRanges::cellSize(system.dimension, cutoff));
+  lastPermutation_ = grid.order();
+  P.permuteOwned(lastPermutation_);
   createPeriodicGhosts(P, system.box, system.dimension, cutoff);
-  list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
+  ranges_.build(P, system.dimension, cutoff);
+  if (needList_) list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
   positionsAtBuild_.assign(P.x.begin(), P.x.begin() + static_cast<std::ptrdiff_t>(P.owned()));
   stepOfBuild_ = system.step;
   ++builds_;
+}
+
+double NeighborManager::candidatePairs() const {
+  return static_cast<double>(pairsUseList_ ? list_.pairs() : ranges_.candidates());
 }
 
 bool NeighborManager::due(const System& system) const {

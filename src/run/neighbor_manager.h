@@ -4,21 +4,36 @@
 
 #include "app/system.h"
 #include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
 
 namespace sph {
 
-// Owns the neighbour list of a run and decides when to rebuild it (neigh_modify every N
-// delay M check yes|no: with check, only when some particle has moved more than half the
+// Owns the neighbour structures of a run and decides when to rebuild them (neigh_modify every
+// N delay M check yes|no: with check, only when some particle has moved more than half the
 // skin since the last build). A rebuild wraps periodic coordinates, shrink-wraps `s`
 // boundaries, reorders the owned particles by cell for memory locality, makes the periodic
-// ghosts and builds the list at cutoff 2h + skin.
+// ghosts and, at cutoff 2h + skin, sorts the candidate runs that the pair loop reads and, only
+// where the scene needs it, the index list: for fixes that read neighbours (summation density,
+// Shepard, shifting) and for type pairs that do not interact (pair_coeff), which runs cannot
+// leave out.
 class NeighborManager {
  public:
-  void configure(double support, double skin) { support_ = support, skin_ = skin; }
+  // listForFixes: a fix reads the list; listForPairs: the pair loop must use it.
+  void configure(double support, double skin, bool listForFixes, bool listForPairs) {
+    support_ = support, skin_ = skin;
+    needList_ = listForFixes || listForPairs, pairsUseList_ = listForPairs;
+  }
   void rebuild(System& system);
   // Rebuilds when due, otherwise refreshes the ghosts; returns true on a rebuild.
   bool update(System& system, bool force);
-  const NeighborList& list() const { return list_; }
+  bool hasList() const { return needList_; }
+  bool pairsUseList() const { return pairsUseList_; }
+  const NeighborList& list() const { return list_; }  // empty unless hasList()
+  const NeighborRanges& ranges() const { return ranges_; }
+  // The reordering of the owned particles by the last rebuild (see Particles::permuteOwned).
+  const std::vector<std::uint32_t>& lastPermutation() const { return lastPermutation_; }
+  // Candidate pairs the pair loop visits (the list's length when it uses the list).
+  double candidatePairs() const;
   std::int64_t builds() const { return builds_; }
   double skin() const { return skin_; }
 
@@ -26,7 +41,10 @@ class NeighborManager {
   bool due(const System& system) const;
 
   NeighborList list_;
+  NeighborRanges ranges_;
+  bool needList_ = false, pairsUseList_ = false;
   std::vector<Vec3> positionsAtBuild_;
+  std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;
   std::int64_t stepOfBuild_ = 0, builds_ = 0;
 };

@@ -12,6 +12,7 @@
 #include "run/neighbor_manager.h"
 #include "run/run_checks.h"
 #include "run/run_context.h"
+#include "run/step_rollback.h"
 #include "shell/interpreter.h"
 #include "sph/force_loop.h"
 
@@ -48,6 +49,7 @@ class Runner {
   NeighborManager neighbors_;
   PhysicsConfig config_;
   PairArrays pairArrays_;
+  StepRollback rollback_;
   double deltaP_ = 0.0;
   RunStats stats_;
   Clock::time_point start_, lastProgress_;
@@ -59,7 +61,13 @@ void Runner::setup() {
   checkReadyToRun(system_, config_);
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
-  neighbors_.configure(support, listCutoff(system_) - support);
+  // Runs hold every pair within the cutoff; only the list can leave out type pairs.
+  bool allInteract = true;
+  for (int i = 1; i <= system_.ntypes; ++i) {
+    for (int j = 1; j <= system_.ntypes; ++j)
+      allInteract = allInteract && system_.pairInteracts(i, j);
+  }
+  neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList, !allInteract);
   neighbors_.rebuild(system_);
 }
 
@@ -69,19 +77,26 @@ void Runner::computeForces(RunContext& context) {
   for (const auto& fix : system_.fixes) fix->updateDensity(context);
   for (const auto& fix : system_.fixes) fix->preForce(context);
   P.refreshGhosts();
-  computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
-                    pairArrays_);
+  if (neighbors_.pairsUseList()) {
+    computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
+                      pairArrays_);
+  } else {
+    computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
+                      pairArrays_);
+  }
   for (const auto& fix : system_.fixes) fix->postForce(context);
 }
 
 void Runner::step(RunContext& context) {
+  rollback_.save(system_.particles, config_.energy);
   for (const auto& fix : system_.fixes) fix->initialIntegrate(context);
   system_.time += system_.dt;
   ++system_.step;
   // Positions change only in initialIntegrate: check them before they are binned.
   checkFinite(system_, config_.energy);
-  const bool lost = removeLostParticles(system_);
-  neighbors_.update(system_, lost);
+  const bool lost =
+      removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
+  if (neighbors_.update(system_, lost)) rollback_.permute(neighbors_.lastPermutation());
   computeForces(context);
   for (const auto& fix : system_.fixes) fix->finalIntegrate(context);
   checkFinite(system_, config_.energy);
@@ -99,7 +114,7 @@ void Runner::writeDumps() {
 void Runner::output(bool force) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.cpuSeconds = seconds;
-  stats_.neighborPairs = static_cast<double>(neighbors_.list().pairs());
+  stats_.neighborPairs = neighbors_.candidatePairs();
   const int every = system_.thermo.every;
   if ((force || (every > 0 && system_.step % every == 0)) && lastThermoStep_ != system_.step) {
     session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
@@ -132,15 +147,15 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   ExpressionHost& host = session_.expressionHost();
   if (firstChunk) {
     log.message(fmt::format(
-        "Setting up run: {} particles ({} ghosts), {} neighbour pairs, cutoff {:.6g} m (skin "
-        "{:.6g} m), {} OpenMP threads",
-        system_.particles.owned(), system_.particles.ghosts(), neighbors_.list().pairs(),
-        neighbors_.list().cutoff(), neighbors_.skin(), omp_get_max_threads()));
+        "Setting up run: {} particles ({} ghosts), {} candidate neighbour pairs, cutoff {:.6g} m "
+        "(skin {:.6g} m), {} OpenMP threads",
+        system_.particles.owned(), system_.particles.ghosts(),
+        static_cast<std::uint64_t>(neighbors_.candidatePairs()), neighbors_.ranges().cutoff(),
+        neighbors_.skin(), omp_get_max_threads()));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
   output(firstChunk);
 
-  Particles lastGood;
   for (std::int64_t k = 0; k < steps; ++k) {
     if (interruptRequested.exchange(false)) {
       log.clearProgress();
@@ -149,14 +164,13 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
                       "that of step {}",
                       k, steps, system_.step));
     }
-    lastGood = system_.particles;
     const std::int64_t stepBefore = system_.step;
     const double timeBefore = system_.time, dtBefore = system_.dt;
     try {
       step(context);
     } catch (const RunError&) {
       log.clearProgress();
-      system_.particles = std::move(lastGood);
+      rollback_.restore(system_.particles);
       system_.step = stepBefore, system_.time = timeBefore, system_.dt = dtBefore;
       throw;
     }

@@ -56,6 +56,18 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
 
 void checkFinite(const System& system, bool energy) {
   const Particles& P = system.particles;
+  // One vectorised sum first: it is finite exactly when every term is (short of an overflow
+  // of finite values, which the scan below then reports as nothing). Only then look for the
+  // particle.
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  const double* x = P.x.empty() ? nullptr : P.x[0].data();
+  const double* v = P.v.empty() ? nullptr : P.v[0].data();
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (std::int64_t k = 0; k < 3 * n; ++k) sum += x[k] + v[k];
+#pragma omp simd reduction(+ : sum)
+  for (std::int64_t i = 0; i < n; ++i) sum += P.rho[i] + (energy ? P.e[i] : 0.0);
+  if (std::isfinite(sum)) return;
   const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
     throw RunError(
         fmt::format("step {}: particle {} has a non-finite {} ({}, {}, {}); the run "
@@ -78,7 +90,7 @@ void checkFinite(const System& system, bool energy) {
   }
 }
 
-bool removeLostParticles(System& system) {
+bool removeLostParticles(System& system, const std::function<void()>& beforeRemoval) {
   Particles& P = system.particles;
   std::vector<bool> lost;
   for (int d = 0; d < system.dimension; ++d) {
@@ -98,6 +110,7 @@ bool removeLostParticles(System& system) {
     }
   }
   if (lost.empty()) return false;
+  if (beforeRemoval) beforeRemoval();
   size_t count = 0;
   for (bool l : lost) count += l;
   P.removeOwned(lost);

@@ -1,4 +1,6 @@
 #pragma once
+#include <functional>
+
 #include "app/system.h"
 #include "sph/physics_config.h"
 
@@ -22,7 +24,7 @@ void checkFinite(const System& system, bool energy);
 
 // Particles that left a fixed boundary are a RunError naming the particle and the face, or
 // are removed and counted under thermo_modify lost ignore; returns true when particles were
-// removed (the neighbour list must be rebuilt).
-bool removeLostParticles(System& system);
+// removed (the neighbour list must be rebuilt); `beforeRemoval` is called just before.
+bool removeLostParticles(System& system, const std::function<void()>& beforeRemoval = {});
 
 }  // namespace sph

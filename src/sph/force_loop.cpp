@@ -22,9 +22,11 @@ enum Term : unsigned {
   kAllTerms = 1u << 6,
 };
 
+// Either neighbour structure: the index list (type-filtered scenes) or the sorted runs.
 struct LoopData {
   const PairArrays& A;
-  const NeighborList& list;
+  const NeighborList* list;
+  const NeighborRanges* ranges;
   Particles& P;  // receives f, drho and de of the owned particles
   double h;
   // artVisc
@@ -37,56 +39,71 @@ struct LoopData {
   double delta;
 };
 
-// The neighbour loop is written for the compiler's vectoriser: plain doubles from separate
-// arrays (gathers by neighbour index), no branches (a pair beyond 2h, which the list holds
-// within its skin, gets F = 0 and so contributes nothing; approaching/receding is a select),
-// and sums as OpenMP simd reductions. Each owned particle sums over its full list and writes
-// only itself, so threads never race and the result does not depend on the thread count.
-template <int Dim, typename Kernel, unsigned Terms>
-void pairLoop(const LoopData& d) {
-  constexpr bool artVisc = Terms & kArtVisc, tensCorr = Terms & kTensCorr,
-                 laminar = Terms & kLaminar, continuity = Terms & kContinuity,
-                 energy = Terms & kEnergy, diffusion = Terms & kDiffusion;
-  constexpr bool needVelocity = artVisc || laminar || continuity || energy;
-  constexpr bool z = Dim == 3;
-  const Kernel kernel(d.h);
-  const double cut2 = 4.0 * d.h * d.h;
-  const double laminarEta2 = 0.01 * d.h * d.h;
-  // Monaghan (1992) eq. (4.1)-(4.2) with D = r² + η² and μ = h vr/D:
-  //   Π = (−α c μ + β μ²)/ρ̄ = 2 (avLinear vr D + avQuadratic vr²)/(D² (ρa + ρb)), one division.
-  const double avLinear = -d.alpha * d.cab * d.h, avQuadratic = d.beta * d.h * d.h;
-  // Local copies: the vectoriser does not treat loads through `d` as loop invariants.
-  const double eta2 = d.eta2, invWdp = d.invWdp, nu = d.nu, deltaH = d.delta * d.h;
-  const PairArrays& A = d.A;
-  const double *x0 = A.x[0].data(), *x1 = A.x[1].data(), *x2 = z ? A.x[2].data() : nullptr;
-  const double *v0 = needVelocity ? A.v[0].data() : nullptr,
-               *v1 = needVelocity ? A.v[1].data() : nullptr,
-               *v2 = needVelocity && z ? A.v[2].data() : nullptr;
-  const double *rho = A.rho.data(), *mass = A.mass.data(), *pr = A.pOverRho2.data();
-  const double* R = tensCorr ? A.tensileR.data() : nullptr;
-  const double* c = diffusion ? A.soundSpeed.data() : nullptr;
-  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+struct Sums {
+  double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+};
 
-  // firstprivate: a shared kernel object is read through a pointer in the outlined parallel
-  // region, and GCC then leaves the neighbour loop scalar.
-#pragma omp parallel for schedule(dynamic, 256) firstprivate(kernel)
-  for (std::int64_t a = 0; a < n; ++a) {
+// The pair terms of one scene with everything they read hoisted: the array pointers and the
+// constants. `sum` adds the pairs of one centre particle and a batch of neighbours to `sums`.
+// The neighbour loop is written for the compiler's vectoriser: plain doubles from separate
+// arrays, no branches (a pair beyond 2h, or a masked lane, gets F = 0 and contributes nothing;
+// approaching/receding is a select) and sums as OpenMP simd reductions. Each owned particle
+// sums over all its neighbours and writes only itself, so threads never race and the result
+// does not depend on the thread count.
+template <typename Kernel, unsigned Terms>
+class PairTerms {
+ public:
+  static constexpr int Dim = Kernel::dimension;
+  static constexpr bool artVisc = Terms & kArtVisc, tensCorr = Terms & kTensCorr,
+                        laminar = Terms & kLaminar, continuity = Terms & kContinuity,
+                        energy = Terms & kEnergy, diffusion = Terms & kDiffusion;
+  static constexpr bool needVelocity = artVisc || laminar || continuity || energy;
+  static constexpr bool z = Dim == 3;
+
+  explicit PairTerms(const LoopData& d)
+      : kernel(d.h),
+        cut2(4.0 * d.h * d.h),
+        laminarEta2(0.01 * d.h * d.h),
+        // Monaghan (1992) eq. (4.1)-(4.2) with D = r² + η² and μ = h vr/D:
+        //   Π = (−α c μ + β μ²)/ρ̄ = 2 (avLinear vr D + avQuadratic vr²)/(D² (ρa + ρb)).
+        avLinear(-d.alpha * d.cab * d.h),
+        avQuadratic(d.beta * d.h * d.h),
+        eta2(d.eta2),
+        invWdp(d.invWdp),
+        nu(d.nu),
+        deltaH(d.delta * d.h),
+        x0(d.A.x[0].data()),
+        x1(d.A.x[1].data()),
+        x2(z ? d.A.x[2].data() : nullptr),
+        v0(needVelocity ? d.A.v[0].data() : nullptr),
+        v1(needVelocity ? d.A.v[1].data() : nullptr),
+        v2(needVelocity && z ? d.A.v[2].data() : nullptr),
+        rho(d.A.rho.data()),
+        mass(d.A.mass.data()),
+        pr(d.A.pOverRho2.data()),
+        R(tensCorr ? d.A.tensileR.data() : nullptr),
+        c(diffusion ? d.A.soundSpeed.data() : nullptr) {}
+
+  // Pairs (a, indexOf(k)) for k < count; with Masked, only k < valid count (the lanes beyond
+  // read real or padding entries and are discarded).
+  template <bool Masked, typename IndexOf>
+  void sum(std::int64_t a, IndexOf indexOf, std::int64_t count, std::int64_t valid,
+           Sums& sums) const {
     const double xa0 = x0[a], xa1 = x1[a], xa2 = z ? x2[a] : 0.0;
     const double va0 = needVelocity ? v0[a] : 0.0, va1 = needVelocity ? v1[a] : 0.0,
                  va2 = needVelocity && z ? v2[a] : 0.0;
     const double rhoa = rho[a], pra = pr[a], Ra = tensCorr ? R[a] : 0.0,
                  ca = diffusion ? c[a] : 0.0;
     double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
-    const std::uint32_t* neighbor = d.list.begin(a);
-    const std::int64_t count = d.list.end(a) - neighbor;
 #pragma omp simd reduction(+ : f0, f1, f2, drho, de)
     for (std::int64_t k = 0; k < count; ++k) {
-      const std::uint32_t b = neighbor[k];
+      const auto b = indexOf(k);
       const double dx0 = xa0 - x0[b], dx1 = xa1 - x1[b], dx2 = z ? xa2 - x2[b] : 0.0;
       const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
       const double r = std::sqrt(r2);
+      const bool inside = Masked ? (k < valid) & (r2 < cut2) : r2 < cut2;
       // ∇_a W_ab = F x_ab.
-      const double F = r2 < cut2 ? kernel.gradFactorInside(r) : 0.0;
+      const double F = inside ? kernel.gradFactorInside(r) : 0.0;
       const double mb = mass[b];
       double scalar = pra + pr[b];
       double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
@@ -111,8 +128,9 @@ void pairLoop(const LoopData& d) {
       // (share/validation/strong_shock: p < 0 within 7 steps).
       if constexpr (energy) de += mb * (pra + 0.5 * Pi) * F * vr;
       if constexpr (tensCorr) {
-        // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4 (F = 0 beyond 2h).
-        const double f = kernel.WInside(r) * invWdp;
+        // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
+        // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
+        const double f = inside ? kernel.WInside(r) * invWdp : 0.0;
         const double fSquared = f * f;
         scalar += (Ra + R[b]) * fSquared * fSquared;
       }
@@ -128,22 +146,78 @@ void pairLoop(const LoopData& d) {
       // 2 δ h c̄_ab (ρ_a − ρ_b) F m_b/ρ_b with c̄_ab = (c_a + c_b)/2.
       if constexpr (diffusion) drho += deltaH * (ca + c[b]) * (rhoa - rho[b]) * F * mb / rho[b];
     }
-    d.P.f[a] = mass[a] * Vec3(f0, f1, f2);
-    if constexpr (continuity || diffusion) d.P.drho[a] = drho;
-    if constexpr (energy) d.P.de[a] = de;
+    sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
+  }
+
+  // Writes the sums of owned particle i, whose arrays entry is a.
+  void store(Particles& P, size_t i, std::int64_t a, const Sums& s) const {
+    P.f[i] = mass[a] * Vec3(s.f0, s.f1, s.f2);
+    if constexpr (continuity || diffusion) P.drho[i] = s.drho;
+    if constexpr (energy) P.de[i] = s.de;
+  }
+
+ private:
+  Kernel kernel;
+  double cut2, laminarEta2, avLinear, avQuadratic, eta2, invWdp, nu, deltaH;
+  const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c;
+};
+
+// firstprivate(terms): a shared object is read through a pointer in the outlined parallel
+// region, and GCC then leaves the neighbour loop scalar.
+
+// Over the index list: gathers by neighbour index; arrays in particle order.
+template <typename Kernel, unsigned Terms>
+void listLoop(const LoopData& d) {
+  const PairTerms<Kernel, Terms> terms(d);
+  const NeighborList& list = *d.list;
+  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+#pragma omp parallel for schedule(dynamic, 256) firstprivate(terms)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const std::uint32_t* neighbor = list.begin(a);
+    const std::int64_t count = list.end(a) - neighbor;
+    Sums sums;
+    terms.template sum<false>(
+        a, [neighbor](std::int64_t k) { return neighbor[k]; }, count, count, sums);
+    terms.store(d.P, a, a, sums);
+  }
+}
+
+// Over the sorted runs: unit-stride loads, each run rounded up to whole vectors of 8 lanes
+// (the arrays carry padding entries at the end) and the extra lanes masked.
+template <typename Kernel, unsigned Terms>
+void rangeLoop(const LoopData& d) {
+  const PairTerms<Kernel, Terms> terms(d);
+  const NeighborRanges& ranges = *d.ranges;
+  const int runs = ranges.runsPerParticle();
+  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+#pragma omp parallel for schedule(dynamic, 256) firstprivate(terms)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t a = ranges.sortedIndex(i);
+    Sums sums;
+    for (const NeighborRanges::Run* run = ranges.runs(i); run != ranges.runs(i) + runs; ++run) {
+      const std::int64_t length = run->length, start = run->start;
+      terms.template sum<true>(
+          a, [start](std::int64_t k) { return start + k; }, (length + 7) & ~std::int64_t{7}, length,
+          sums);
+    }
+    terms.store(d.P, i, a, sums);
   }
 }
 
 using LoopFunction = void (*)(const LoopData&);
 
-template <int Dim, typename Kernel, size_t... I>
+template <typename Kernel, bool Ranges, size_t... I>
 constexpr std::array<LoopFunction, kAllTerms> loopTable(std::index_sequence<I...>) {
-  return {&pairLoop<Dim, Kernel, static_cast<unsigned>(I)>...};
+  if constexpr (Ranges) {
+    return {&rangeLoop<Kernel, static_cast<unsigned>(I)>...};
+  } else {
+    return {&listLoop<Kernel, static_cast<unsigned>(I)>...};
+  }
 }
 
-template <int Dim, typename Kernel>
+template <typename Kernel, bool Ranges>
 LoopFunction selectLoop(unsigned terms) {
-  static constexpr auto table = loopTable<Dim, Kernel>(std::make_index_sequence<kAllTerms>{});
+  static constexpr auto table = loopTable<Kernel, Ranges>(std::make_index_sequence<kAllTerms>{});
   return table[terms];
 }
 
@@ -171,12 +245,14 @@ void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uin
 }
 }  // namespace
 
-void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
-                       const PhysicsConfig& config, int dimension, double deltaP,
-                       PairArrays& arrays) {
+namespace {
+// The loop for the scene's terms over either neighbour structure.
+void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ranges,
+                const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                double deltaP, PairArrays& arrays) {
   unsigned terms = 0;
   PairArrays::Needs needs;
-  LoopData data{arrays, list, P, pair.h, 0, 0, 0, 0, 0, 0, 0};
+  LoopData data{arrays, list, ranges, P, pair.h, 0, 0, 0, 0, 0, 0, 0};
   if (pair.artVisc) {
     terms |= kArtVisc;
     data.alpha = pair.artVisc->alpha, data.beta = pair.artVisc->beta;
@@ -195,11 +271,28 @@ void computePairForces(Particles& P, const NeighborList& list, const PairSphPara
     needs.soundSpeed = true;
   }
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
-  arrays.pack(P, dimension, needs);
+  arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr);
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
-    selectLoop<Kernel::dimension, Kernel>(terms)(data);
+    if (ranges) {
+      selectLoop<Kernel, true>(terms)(data);
+    } else {
+      selectLoop<Kernel, false>(terms)(data);
+    }
   });
+}
+}  // namespace
+
+void computePairForces(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
+                       const PhysicsConfig& config, int dimension, double deltaP,
+                       PairArrays& arrays) {
+  pairForces(P, nullptr, &ranges, pair, config, dimension, deltaP, arrays);
+}
+
+void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
+                       const PhysicsConfig& config, int dimension, double deltaP,
+                       PairArrays& arrays) {
+  pairForces(P, &list, nullptr, pair, config, dimension, deltaP, arrays);
 }
 
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,

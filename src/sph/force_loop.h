@@ -1,5 +1,6 @@
 #pragma once
 #include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
 #include "particles/particles.h"
 #include "sph/pair_arrays.h"
 #include "sph/pair_sph_params.h"
@@ -19,6 +20,10 @@ namespace sph {
 // ρ, P, c and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
 // run keeps from step to step so that they are allocated once.
 void computePairForces(Particles& particles, const NeighborList& neighbors,
+                       const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                       double deltaP, PairArrays& arrays);
+// The same over sorted runs of candidates instead of an index list (all type pairs interact).
+void computePairForces(Particles& particles, const NeighborRanges& ranges,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP, PairArrays& arrays);
 // The same with arrays of its own (tests, one-off evaluations).

@@ -2,28 +2,37 @@
 
 namespace sph {
 
-void PairArrays::pack(const Particles& P, int dimension, const Needs& needs) {
+void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
+                      const std::vector<std::uint32_t>* order) {
   const std::int64_t n = static_cast<std::int64_t>(P.size());
-  const auto size = [n](std::vector<double>& field) { field.resize(static_cast<size_t>(n)); };
+  const size_t total = static_cast<size_t>(n) + kPadding;
+  const auto size = [total](std::vector<double>& field, double padding) {
+    field.resize(total);
+    std::fill(field.end() - kPadding, field.end(), padding);
+  };
+  // Far but finite, so that r² stays finite and the padding falls outside 2h.
+  constexpr double kFar = 1e30;
   for (int d = 0; d < dimension; ++d) {
-    size(x[d]);
-    if (needs.velocity) size(v[d]);
+    size(x[d], kFar);
+    if (needs.velocity) size(v[d], 0.0);
   }
-  size(rho), size(mass), size(pOverRho2);
-  if (needs.tensile) size(tensileR);
-  if (needs.soundSpeed) size(soundSpeed);
+  size(rho, 1.0), size(mass, 0.0), size(pOverRho2, 0.0);
+  if (needs.tensile) size(tensileR, 0.0);
+  if (needs.soundSpeed) size(soundSpeed, 0.0);
+  const std::uint32_t* from = order ? order->data() : nullptr;
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t k = 0; k < n; ++k) {
+    const size_t i = from ? from[k] : static_cast<size_t>(k);
     for (int d = 0; d < dimension; ++d) {
-      x[d][i] = P.x[i][d];
-      if (needs.velocity) v[d][i] = P.v[i][d];
+      x[d][k] = P.x[i][d];
+      if (needs.velocity) v[d][k] = P.v[i][d];
     }
     const double r = P.rho[i], p = P.p[i], inverseRho2 = 1.0 / (r * r);
-    rho[i] = r;
-    mass[i] = P.mass[i];
-    pOverRho2[i] = p * inverseRho2;
-    if (needs.tensile) tensileR[i] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.soundSpeed) soundSpeed[i] = P.soundSpeed[i];
+    rho[k] = r;
+    mass[k] = P.mass[i];
+    pOverRho2[k] = p * inverseRho2;
+    if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
+    if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
   }
 }
 

@@ -22,8 +22,13 @@ struct PairArrays {
     bool velocity = false, tensile = false, soundSpeed = false;
     double tensileEpsilon = 0.0;
   };
-  // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed).
-  void pack(const Particles& particles, int dimension, const Needs& needs);
+  // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
+  // entry k from particle (*order)[k], or k without an order. After the particles come
+  // kPadding entries of a massless particle far away, so that a loop may read whole vectors
+  // past the last particle.
+  void pack(const Particles& particles, int dimension, const Needs& needs,
+            const std::vector<std::uint32_t>* order = nullptr);
+  static constexpr size_t kPadding = 8;
 };
 
 }  // namespace sph

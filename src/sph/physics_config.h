@@ -8,6 +8,7 @@ struct PhysicsConfig {
   bool continuity = false;               // fix sph/density/continuity: dρ/dt
   bool energy = false;                   // fix sph/pressure idealgas: de/dt with AV heating
   std::optional<double> diffusionDelta;  // fix sph/density/diffusion δ
+  bool neighborList = false;             // a fix reads the index list (RunContext::neighbors)
 };
 
 }  // namespace sph
