@@ -26,6 +26,14 @@ add_compile_options(-Wall -Wextra -Wno-restrict)
 option(SPH_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 if(SPH_NATIVE)
   add_compile_options(-march=native)
+  # GCC's tuning prefers 256-bit vectors; the pair loop is faster in full 512-bit AVX-512
+  # vectors where the machine has them (README, Performance).
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=native -mprefer-vector-width=512" SPH_HAS_512_BIT_PREFERENCE)
+  if(SPH_HAS_512_BIT_PREFERENCE)
+    set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
+                                "-mprefer-vector-width=512")
+  endif()
 endif()
 add_compile_options(-fno-math-errno)
 

@@ -1,5 +1,6 @@
 #include "sph/force_loop.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -82,71 +83,110 @@ class PairTerms {
         mass(d.A.mass.data()),
         pr(d.A.pOverRho2.data()),
         R(tensCorr ? d.A.tensileR.data() : nullptr),
-        c(diffusion ? d.A.soundSpeed.data() : nullptr) {}
+        c(diffusion ? d.A.soundSpeed.data() : nullptr),
+        volume(diffusion ? d.A.volume.data() : nullptr) {}
 
-  // Pairs (a, indexOf(k)) for k < count; with Masked, only k < valid count (the lanes beyond
-  // read real or padding entries and are discarded).
-  template <bool Masked, typename IndexOf>
-  void sum(std::int64_t a, IndexOf indexOf, std::int64_t count, std::int64_t valid,
-           Sums& sums) const {
-    const double xa0 = x0[a], xa1 = x1[a], xa2 = z ? x2[a] : 0.0;
-    const double va0 = needVelocity ? v0[a] : 0.0, va1 = needVelocity ? v1[a] : 0.0,
-                 va2 = needVelocity && z ? v2[a] : 0.0;
-    const double rhoa = rho[a], pra = pr[a], Ra = tensCorr ? R[a] : 0.0,
-                 ca = diffusion ? c[a] : 0.0;
+  // The centre particle's values, read once for all its pairs.
+  struct Centre {
+    double x0, x1, x2, v0, v1, v2, rho, pr, R, c;
+  };
+  Centre centre(std::int64_t a) const {
+    return {x0[a],
+            x1[a],
+            z ? x2[a] : 0.0,
+            needVelocity ? v0[a] : 0.0,
+            needVelocity ? v1[a] : 0.0,
+            needVelocity && z ? v2[a] : 0.0,
+            rho[a],
+            pr[a],
+            tensCorr ? R[a] : 0.0,
+            diffusion ? c[a] : 0.0};
+  }
+
+  // What the pair (a, b) adds to a's sums; nothing unless `valid` and r < 2h.
+  [[gnu::always_inline]] Sums pair(const Centre& a, std::int64_t b, bool valid) const {
+    Sums out;
+    const double dx0 = a.x0 - x0[b], dx1 = a.x1 - x1[b], dx2 = z ? a.x2 - x2[b] : 0.0;
+    const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
+    const double r = std::sqrt(r2);
+    const bool inside = valid & (r2 < cut2);
+    // ∇_a W_ab = F x_ab.
+    const double F = inside ? kernel.gradFactorInside(r) : 0.0;
+    const double mb = mass[b];
+    double scalar = a.pr + pr[b];
+    double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
+    if constexpr (needVelocity) {
+      dv0 = a.v0 - v0[b], dv1 = a.v1 - v1[b];
+      if constexpr (z) dv2 = a.v2 - v2[b];
+      vr = dv0 * dx0 + dv1 * dx1 + (z ? dv2 * dx2 : 0.0);
+    }
+    if constexpr (artVisc) {
+      // For approaching pairs only.
+      const double D = r2 + eta2;
+      const double candidate =
+          2.0 * (avLinear * vr * D + avQuadratic * vr * vr) / (D * D * (a.rho + rho[b]));
+      Pi = vr < 0.0 ? candidate : 0.0;
+      scalar += Pi;
+    }
+    // de_a/dt = Σ_b m_b (P_a/ρ_a² + Π_ab/2) v_ab·∇_a W_ab: the pressure work is P_a/ρ_a² times
+    // the particle's own dρ_a/dt (first law de = P/ρ² dρ; Monaghan 1992; Price 2012, J. Comput.
+    // Phys. 231:759, from the Lagrangian), so e_a changes in proportion to itself and stays
+    // positive. The average (P_a/ρ_a² + P_b/ρ_b²)/2 conserves the same total energy but lets a
+    // cold particle beside a hot one lose energy to its neighbour's pressure and go negative
+    // (share/validation/strong_shock: p < 0 within 7 steps).
+    if constexpr (energy) out.de += mb * (a.pr + 0.5 * Pi) * F * vr;
+    if constexpr (tensCorr) {
+      // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
+      // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
+      const double f = inside ? kernel.WInside(r) * invWdp : 0.0;
+      const double fSquared = f * f;
+      scalar += (a.R + R[b]) * fSquared * fSquared;
+    }
+    const double pressure = mb * scalar * F;
+    out.f0 -= pressure * dx0, out.f1 -= pressure * dx1;
+    if constexpr (z) out.f2 -= pressure * dx2;
+    if constexpr (laminar) {
+      const double l = mb * nu * (a.rho + rho[b]) / (a.rho * rho[b]) * F * r2 / (r2 + laminarEta2);
+      out.f0 += l * dv0, out.f1 += l * dv1;
+      if constexpr (z) out.f2 += l * dv2;
+    }
+    if constexpr (continuity) out.drho += mb * F * vr;
+    // 2 δ h c̄_ab (ρ_a − ρ_b) F m_b/ρ_b with c̄_ab = (c_a + c_b)/2.
+    if constexpr (diffusion) out.drho += deltaH * (a.c + c[b]) * (a.rho - rho[b]) * F * volume[b];
+    return out;
+  }
+
+  // Over an index list: gathers by neighbour index.
+  [[gnu::always_inline]] void sumList(std::int64_t a, const std::uint32_t* neighbor,
+                                      std::int64_t count, Sums& sums) const {
+    const Centre ca = centre(a);
     double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
 #pragma omp simd reduction(+ : f0, f1, f2, drho, de)
     for (std::int64_t k = 0; k < count; ++k) {
-      const auto b = indexOf(k);
-      const double dx0 = xa0 - x0[b], dx1 = xa1 - x1[b], dx2 = z ? xa2 - x2[b] : 0.0;
-      const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
-      const double r = std::sqrt(r2);
-      const bool inside = Masked ? (k < valid) & (r2 < cut2) : r2 < cut2;
-      // ∇_a W_ab = F x_ab.
-      const double F = inside ? kernel.gradFactorInside(r) : 0.0;
-      const double mb = mass[b];
-      double scalar = pra + pr[b];
-      double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
-      if constexpr (needVelocity) {
-        dv0 = va0 - v0[b], dv1 = va1 - v1[b];
-        if constexpr (z) dv2 = va2 - v2[b];
-        vr = dv0 * dx0 + dv1 * dx1 + (z ? dv2 * dx2 : 0.0);
-      }
-      if constexpr (artVisc) {
-        // For approaching pairs only.
-        const double D = r2 + eta2;
-        const double candidate =
-            2.0 * (avLinear * vr * D + avQuadratic * vr * vr) / (D * D * (rhoa + rho[b]));
-        Pi = vr < 0.0 ? candidate : 0.0;
-        scalar += Pi;
-      }
-      // de_a/dt = Σ_b m_b (P_a/ρ_a² + Π_ab/2) v_ab·∇_a W_ab: the pressure work is P_a/ρ_a² times
-      // the particle's own dρ_a/dt (first law de = P/ρ² dρ; Monaghan 1992; Price 2012, J. Comput.
-      // Phys. 231:759, from the Lagrangian), so e_a changes in proportion to itself and stays
-      // positive. The average (P_a/ρ_a² + P_b/ρ_b²)/2 conserves the same total energy but lets a
-      // cold particle beside a hot one lose energy to its neighbour's pressure and go negative
-      // (share/validation/strong_shock: p < 0 within 7 steps).
-      if constexpr (energy) de += mb * (pra + 0.5 * Pi) * F * vr;
-      if constexpr (tensCorr) {
-        // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
-        // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
-        const double f = inside ? kernel.WInside(r) * invWdp : 0.0;
-        const double fSquared = f * f;
-        scalar += (Ra + R[b]) * fSquared * fSquared;
-      }
-      const double pressure = mb * scalar * F;
-      f0 -= pressure * dx0, f1 -= pressure * dx1;
-      if constexpr (z) f2 -= pressure * dx2;
-      if constexpr (laminar) {
-        const double l = mb * nu * (rhoa + rho[b]) / (rhoa * rho[b]) * F * r2 / (r2 + laminarEta2);
-        f0 += l * dv0, f1 += l * dv1;
-        if constexpr (z) f2 += l * dv2;
-      }
-      if constexpr (continuity) drho += mb * F * vr;
-      // 2 δ h c̄_ab (ρ_a − ρ_b) F m_b/ρ_b with c̄_ab = (c_a + c_b)/2.
-      if constexpr (diffusion) drho += deltaH * (ca + c[b]) * (rhoa - rho[b]) * F * mb / rho[b];
+      const Sums p = pair(ca, neighbor[k], true);
+      f0 += p.f0, f1 += p.f1, f2 += p.f2, drho += p.drho, de += p.de;
     }
     sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
+  }
+
+  // Over sorted runs: unit-stride loads, each run in whole vectors of kLanes with the lanes
+  // past its end masked (the arrays carry enough padding entries at the end), so there is no
+  // scalar remainder loop. Measured 3 % faster than one loop over three runs at a time.
+  static constexpr std::int64_t kLanes = 8;
+  [[gnu::always_inline]] void sumRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
+                                      Sums& sums) const {
+    const Centre ca = centre(a);
+    for (int r = 0; r < runs; ++r) {
+      const std::int64_t start = run[r].start, length = run[r].length;
+      const std::int64_t count = (length + kLanes - 1) / kLanes * kLanes;
+      double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+#pragma omp simd reduction(+ : f0, f1, f2, drho, de)
+      for (std::int64_t k = 0; k < count; ++k) {
+        const Sums p = pair(ca, start + k, k < length);
+        f0 += p.f0, f1 += p.f1, f2 += p.f2, drho += p.drho, de += p.de;
+      }
+      sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
+    }
   }
 
   // Writes the sums of owned particle i, whose arrays entry is a.
@@ -159,7 +199,7 @@ class PairTerms {
  private:
   Kernel kernel;
   double cut2, laminarEta2, avLinear, avQuadratic, eta2, invWdp, nu, deltaH;
-  const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c;
+  const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume;
 };
 
 // firstprivate(terms): a shared object is read through a pointer in the outlined parallel
@@ -176,14 +216,12 @@ void listLoop(const LoopData& d) {
     const std::uint32_t* neighbor = list.begin(a);
     const std::int64_t count = list.end(a) - neighbor;
     Sums sums;
-    terms.template sum<false>(
-        a, [neighbor](std::int64_t k) { return neighbor[k]; }, count, count, sums);
+    terms.sumList(a, neighbor, count, sums);
     terms.store(d.P, a, a, sums);
   }
 }
 
-// Over the sorted runs: unit-stride loads, each run rounded up to whole vectors of 8 lanes
-// (the arrays carry padding entries at the end) and the extra lanes masked.
+// Over the sorted runs: unit-stride loads.
 template <typename Kernel, unsigned Terms>
 void rangeLoop(const LoopData& d) {
   const PairTerms<Kernel, Terms> terms(d);
@@ -194,12 +232,7 @@ void rangeLoop(const LoopData& d) {
   for (std::int64_t i = 0; i < n; ++i) {
     const std::int64_t a = ranges.sortedIndex(i);
     Sums sums;
-    for (const NeighborRanges::Run* run = ranges.runs(i); run != ranges.runs(i) + runs; ++run) {
-      const std::int64_t length = run->length, start = run->start;
-      terms.template sum<true>(
-          a, [start](std::int64_t k) { return start + k; }, (length + 7) & ~std::int64_t{7}, length,
-          sums);
-    }
+    terms.sumRuns(a, ranges.runs(i), runs, sums);
     terms.store(d.P, i, a, sums);
   }
 }
@@ -271,7 +304,9 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     needs.soundSpeed = true;
   }
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
-  arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr);
+  // A run rounded up to whole vectors reads at most kLanes - 1 entries past the particles.
+  arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr,
+              ranges ? 8 : 0);
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
     if (ranges) {

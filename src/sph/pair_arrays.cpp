@@ -3,12 +3,12 @@
 namespace sph {
 
 void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
-                      const std::vector<std::uint32_t>* order) {
+                      const std::vector<std::uint32_t>* order, size_t padding) {
   const std::int64_t n = static_cast<std::int64_t>(P.size());
-  const size_t total = static_cast<size_t>(n) + kPadding;
-  const auto size = [total](std::vector<double>& field, double padding) {
+  const size_t total = static_cast<size_t>(n) + padding;
+  const auto size = [total, padding](std::vector<double>& field, double value) {
     field.resize(total);
-    std::fill(field.end() - kPadding, field.end(), padding);
+    std::fill(field.end() - static_cast<std::ptrdiff_t>(padding), field.end(), value);
   };
   // Far but finite, so that r² stays finite and the padding falls outside 2h.
   constexpr double kFar = 1e30;
@@ -18,7 +18,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   }
   size(rho, 1.0), size(mass, 0.0), size(pOverRho2, 0.0);
   if (needs.tensile) size(tensileR, 0.0);
-  if (needs.soundSpeed) size(soundSpeed, 0.0);
+  if (needs.soundSpeed) size(soundSpeed, 0.0), size(volume, 0.0);
   const std::uint32_t* from = order ? order->data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
@@ -32,7 +32,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
     mass[k] = P.mass[i];
     pOverRho2[k] = p * inverseRho2;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
+    if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i], volume[k] = P.mass[i] / r;
   }
 }
 

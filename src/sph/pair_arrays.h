@@ -17,6 +17,7 @@ struct PairArrays {
   std::vector<double> pOverRho2;   // P/ρ²
   std::vector<double> tensileR;    // Monaghan (2000) R = ε |P|/ρ² where P < 0, else 0
   std::vector<double> soundSpeed;  // c, for δ-SPH's c̄_ab
+  std::vector<double> volume;      // m/ρ, for δ-SPH (a division per particle, not per pair)
 
   struct Needs {
     bool velocity = false, tensile = false, soundSpeed = false;
@@ -24,11 +25,10 @@ struct PairArrays {
   };
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
   // entry k from particle (*order)[k], or k without an order. After the particles come
-  // kPadding entries of a massless particle far away, so that a loop may read whole vectors
+  // `padding` entries of a massless particle far away, so that a loop may read whole vectors
   // past the last particle.
   void pack(const Particles& particles, int dimension, const Needs& needs,
-            const std::vector<std::uint32_t>* order = nullptr);
-  static constexpr size_t kPadding = 8;
+            const std::vector<std::uint32_t>* order = nullptr, size_t padding = 0);
 };
 
 }  // namespace sph
