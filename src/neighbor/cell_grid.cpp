@@ -15,8 +15,13 @@ void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, const 
     for (int d = 0; d < dimension; ++d) total *= std::floor((hi[d] - lo[d]) / c[d]) + 1.0;
     return total;
   };
-  // At most ~4 cells per point (plus a floor for tiny systems).
-  while (countCells(cell) > 4.0 * static_cast<double>(n) + 64.0) cell *= 2.0;
+  // At most ~4 cells per point (plus a floor for tiny systems): widen the narrowest cells
+  // first, so that the stripes of NeighborRanges keep their height and only their bins widen.
+  while (countCells(cell) > 4.0 * static_cast<double>(n) + 64.0) {
+    int narrowest = 0;
+    for (int d = 1; d < dimension; ++d) narrowest = cell[d] < cell[narrowest] ? d : narrowest;
+    cell[narrowest] *= 2.0;
+  }
   lo_ = lo;
   invCell_ = cell.cwiseInverse();
   dims_ = {1, 1, 1};

@@ -6,7 +6,7 @@
 namespace sph {
 
 Vec3 NeighborRanges::cellSize(int dimension, double cutoff) {
-  return Vec3(0.25 * cutoff, cutoff, dimension == 3 ? cutoff : 1.0);
+  return Vec3(0.125 * cutoff, cutoff, dimension == 3 ? cutoff : 1.0);
 }
 
 void NeighborRanges::build(const Particles& P, int dimension, double cutoff) {

@@ -9,7 +9,7 @@ namespace sph {
 
 // Neighbour candidates as a few contiguous runs of a sorted particle order instead of a list
 // of indices. All particles (owned and ghosts) are sorted into stripes one cutoff high (in 3D,
-// columns one cutoff high and deep) and, within a stripe, into bins a quarter cutoff wide
+// columns one cutoff high and deep) and, within a stripe, into bins an eighth of a cutoff wide
 // along x. Every particle within the cutoff of an owned particle a then lies in one run per
 // neighbouring stripe (3 in 2D, 9 in 3D): the bins that overlap [x_a − w, x_a + w], with
 // w = sqrt(cutoff² − δ²) and δ the distance from a to the stripe. The pair loop reads the runs
