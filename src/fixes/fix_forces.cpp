@@ -13,8 +13,11 @@ std::string FixGravity::describe() const {
 
 void FixGravity::postForce(RunContext& context) {
   Particles& P = context.system.particles;
-  for (size_t i = 0; i < P.owned(); ++i) {
-    if (P.groupMask[i] & groupBit()) P.f[i] += P.mass[i] * g_;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  const std::uint32_t bit = groupBit();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (P.groupMask[i] & bit) P.f[i] += P.mass[i] * g_;
   }
 }
 

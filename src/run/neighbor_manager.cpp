@@ -56,10 +56,13 @@ bool NeighborManager::due(const System& system) const {
   if (!s.check) return true;
   const Particles& P = system.particles;
   const double limit2 = 0.25 * skin_ * skin_;
-  for (size_t i = 0; i < P.owned(); ++i) {
-    if ((P.x[i] - positionsAtBuild_[i]).squaredNorm() > limit2) return true;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (std::int64_t i = 0; i < n; ++i) {
+    largest = std::max(largest, (P.x[i] - positionsAtBuild_[i]).squaredNorm());
   }
-  return false;
+  return largest > limit2;
 }
 
 bool NeighborManager::update(System& system, bool force) {

@@ -63,9 +63,9 @@ void checkFinite(const System& system, bool energy) {
   const double* x = P.x.empty() ? nullptr : P.x[0].data();
   const double* v = P.v.empty() ? nullptr : P.v[0].data();
   double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
+#pragma omp parallel for simd schedule(static) reduction(+ : sum)
   for (std::int64_t k = 0; k < 3 * n; ++k) sum += x[k] + v[k];
-#pragma omp simd reduction(+ : sum)
+#pragma omp parallel for simd schedule(static) reduction(+ : sum)
   for (std::int64_t i = 0; i < n; ++i) sum += P.rho[i] + (energy ? P.e[i] : 0.0);
   if (std::isfinite(sum)) return;
   const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
@@ -92,6 +92,16 @@ void checkFinite(const System& system, bool energy) {
 
 bool removeLostParticles(System& system, const std::function<void()>& beforeRemoval) {
   Particles& P = system.particles;
+  // A parallel count first; the particle-by-particle pass below only when one is out.
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  std::int64_t outside = 0;
+  for (int d = 0; d < system.dimension; ++d) {
+    if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
+    const double lo = system.box.lo[d], hi = system.box.hi[d];
+#pragma omp parallel for schedule(static) reduction(+ : outside)
+    for (std::int64_t i = 0; i < n; ++i) outside += !(P.x[i][d] >= lo && P.x[i][d] < hi);
+  }
+  if (outside == 0) return false;
   std::vector<bool> lost;
   for (int d = 0; d < system.dimension; ++d) {
     if (system.box.boundary[d] != BoundaryKind::Fixed) continue;

@@ -8,7 +8,9 @@ namespace {
 template <typename T>
 void copyOwned(const std::vector<T>& from, size_t n, std::vector<T>& to) {
   to.resize(n);
-  std::copy(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(n), to.begin());
+  const std::int64_t count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < count; ++i) to[i] = from[i];
 }
 
 template <typename T>
