@@ -45,12 +45,13 @@ struct Sums {
 };
 
 // The pair terms of one scene with everything they read hoisted: the array pointers and the
-// constants. `sum` adds the pairs of one centre particle and a batch of neighbours to `sums`.
-// The neighbour loop is written for the compiler's vectoriser: plain doubles from separate
-// arrays, no branches (a pair beyond 2h, or a masked lane, gets F = 0 and contributes nothing;
-// approaching/receding is a select) and sums as OpenMP simd reductions. Each owned particle
-// sums over all its neighbours and writes only itself, so threads never race and the result
-// does not depend on the thread count.
+// constants. `pair` is one pair's contribution; sumList and sumRuns add a centre particle's
+// pairs over either neighbour structure. A run includes the centre particle itself, whose
+// x_ab = 0 and v_ab = 0 make every term zero. The neighbour loop is written for the compiler's
+// vectoriser: plain doubles from separate arrays, no branches (a pair beyond 2h, or a masked lane,
+// gets F = 0 and contributes nothing; approaching/receding is a select) and sums as OpenMP simd
+// reductions. Each owned particle sums over all its neighbours and writes only itself, so threads
+// never race and the result does not depend on the thread count.
 template <typename Kernel, unsigned Terms>
 class PairTerms {
  public:
