@@ -23,31 +23,23 @@ struct CubicSplineKernel {
         norm((Dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi) /
              std::pow(smoothing, Dim)) {}
   double support() const { return 2.0 * h; }
-  double W(double r) const {
-    const double q = r * invH;
-    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) return norm * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-    return 0.0;
-  }
+  double W(double r) const { return r * invH < 2.0 ? WInside(r) : 0.0; }
   // (1/r) dW/dr: dW/dq = -3q + 9/4 q² (q < 1), -3/4 (2 - q)² (q < 2).
-  double gradFactor(double r) const {
-    const double q = r * invH;
-    const double scale = norm * invH * invH;
-    if (q < 1.0) return scale * (-3.0 + 2.25 * q);
-    if (q < 2.0) return -scale * 0.75 * (2.0 - q) * (2.0 - q) / q;
-    return 0.0;
-  }
-  // The same for 0 < r < 2h, written as selects without branches so that the pair loop
-  // vectorises (both pieces are computed; the unused one is discarded).
+  double gradFactor(double r) const { return r * invH < 2.0 ? gradFactorInside(r) : 0.0; }
+  // The same for 0 < r < 2h without the range check (the pair loop masks r < 2h itself),
+  // written as selects without branches so that the pair loop vectorises (both pieces are
+  // computed; the unused one is discarded).
   double WInside(double r) const {
     const double q = r * invH, s = 2.0 - q;
-    const double inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q, outer = 0.25 * s * s * s;
-    return norm * (q < 1.0 ? inner : outer);
+    const double inner = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double outer = norm * 0.25 * s * s * s;
+    return q < 1.0 ? inner : outer;
   }
   double gradFactorInside(double r) const {
     const double q = r * invH, s = 2.0 - q;
-    const double inner = -3.0 + 2.25 * q, outer = -0.75 * s * s / q;
-    return norm * invH * invH * (q < 1.0 ? inner : outer);
+    const double scale = norm * invH * invH;
+    const double inner = scale * (-3.0 + 2.25 * q), outer = -scale * 0.75 * s * s / q;
+    return q < 1.0 ? inner : outer;
   }
 };
 
@@ -64,26 +56,15 @@ struct WendlandKernel {
         norm((Dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi)) /
              std::pow(smoothing, Dim)) {}
   double support() const { return 2.0 * h; }
-  double W(double r) const {
-    const double q = r * invH;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    const double t2 = t * t;
-    return norm * t2 * t2 * (2.0 * q + 1.0);
-  }
-  double gradFactor(double r) const {
-    const double q = r * invH;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return -5.0 * norm * invH * invH * t * t * t;
-  }
+  double W(double r) const { return r * invH < 2.0 ? WInside(r) : 0.0; }
+  double gradFactor(double r) const { return r * invH < 2.0 ? gradFactorInside(r) : 0.0; }
   // The same for r < 2h, without the range check (the pair loop masks r < 2h itself).
   double WInside(double r) const {
     const double q = r * invH, t = 1.0 - 0.5 * q, t2 = t * t;
     return norm * t2 * t2 * (2.0 * q + 1.0);
   }
   double gradFactorInside(double r) const {
-    const double t = 1.0 - 0.5 * r * invH;
+    const double t = 1.0 - 0.5 * (r * invH);
     return -5.0 * norm * invH * invH * t * t * t;
   }
 };
