@@ -7,51 +7,30 @@
 //   wall layer (first wall layer on the wall): 0.0179 0.0119 0.00721, steady 0.00258
 // The upper plate's particles (nve/sph/stationary) must keep the vx = V0 = 2.5e-5 m/s they were
 // given.
+#include <algorithm>
 #include <catch2/catch.hpp>
-#include <filesystem>
-#include <tuple>
 
-#include "morris_series.h"
-#include "validation_run.h"
+#include "morris_startup.h"
 
 using namespace sph;
-using sph::test::ValidationRun;
 
 namespace {
 
-struct Measured {
-  double err0225, err045, err1125, steady, plateMin, plateMax;
+struct Measured : test::MorrisStartUp {
+  double plateMin, plateMax;
 };
 
+// The upper walls (type 2, y > L) are the moving plate.
 Measured runCouette(const std::string& wall) {
-  ValidationRun run("couette", "variable N index 20\nvariable wall index " + wall + "\n");
-  const std::string& out = run.out();
-  INFO(run.error().value_or(""));
-  REQUIRE_FALSE(run.error());
-  CHECK(run.system().time == Approx(1.0).epsilon(1e-12));
-
-  const test::MorrisSeries series(SPH_SOURCE_DIR
-                                  "/share/reference/morris1997_poiseuille_couette_series.csv");
-  Measured m{};
-  std::tie(m.err0225, m.err045, m.err1125) = test::startUpErrors(series, "couette", out);
-  CHECK(std::filesystem::exists(out + "/profile_steady.dump"));
-
-  // The steady state from the particles in memory: type 1 is the fluid, type 2 the walls, the
-  // upper ones (y > L) the moving plate.
-  const Particles& P = run.system().particles;
-  std::vector<test::ProfilePoint> fluid;
-  m.plateMin = 1.0, m.plateMax = -1.0;
-  for (size_t i = 0; i < P.owned(); ++i) {
-    if (P.type[i] == 1) {
-      fluid.push_back({P.x[i].y(), P.v[i].x()});
-    } else if (P.x[i].y() > 0.5 * test::MorrisSeries::kL) {
-      m.plateMin = std::min(m.plateMin, P.v[i].x());
-      m.plateMax = std::max(m.plateMax, P.v[i].x());
+  double plateMin = 1.0, plateMax = -1.0;
+  const test::MorrisStartUp m = test::runMorrisStartUp("couette", wall, [&](const Particles& P) {
+    for (size_t i = 0; i < P.owned(); ++i) {
+      if (P.type[i] == 1 || P.x[i].y() <= 0.5 * test::MorrisSeries::kL) continue;
+      plateMin = std::min(plateMin, P.v[i].x());
+      plateMax = std::max(plateMax, P.v[i].x());
     }
-  }
-  REQUIRE(fluid.size() >= 12 * 19);
-  m.steady = series.l2Error("couette", test::MorrisSeries::kSteady, fluid);
-  return m;
+  });
+  return {m, plateMin, plateMax};
 }
 
 }  // namespace

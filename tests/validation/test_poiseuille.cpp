@@ -7,48 +7,27 @@
 //     (no-slip acts at the first wall layer: first order in dx, 0.078 at N = 40, 0.039 at N = 80)
 //   wall layer (first wall layer on the wall): 0.00854 0.00844 0.00967, steady 0.0163
 // and the peak velocity at steady state: 1.113 and 1.012 times F L^2/(8 nu) = 2.5e-5 m/s.
+#include <algorithm>
 #include <catch2/catch.hpp>
-#include <filesystem>
-#include <tuple>
 
-#include "morris_series.h"
-#include "validation_run.h"
+#include "morris_startup.h"
 
 using namespace sph;
-using sph::test::ValidationRun;
 
 namespace {
 
-struct Measured {
-  double err0225, err045, err1125, steady, peakRatio;
+struct Measured : test::MorrisStartUp {
+  double peakRatio;
 };
 
 Measured runPoiseuille(const std::string& wall) {
-  ValidationRun run("poiseuille", "variable N index 20\nvariable wall index " + wall + "\n");
-  const std::string& out = run.out();
-  INFO(run.error().value_or(""));
-  REQUIRE_FALSE(run.error());
-  CHECK(run.system().time == Approx(1.0).epsilon(1e-12));
-
-  const test::MorrisSeries series(SPH_SOURCE_DIR
-                                  "/share/reference/morris1997_poiseuille_couette_series.csv");
-  Measured m{};
-  std::tie(m.err0225, m.err045, m.err1125) = test::startUpErrors(series, "poiseuille", out);
-  CHECK(std::filesystem::exists(out + "/profile_steady.dump"));
-
-  // The steady state from the particles in memory (type 1 is the fluid).
-  const Particles& P = run.system().particles;
-  std::vector<test::ProfilePoint> fluid;
   double peak = 0.0;
-  for (size_t i = 0; i < P.owned(); ++i) {
-    if (P.type[i] != 1) continue;
-    fluid.push_back({P.x[i].y(), P.v[i].x()});
-    peak = std::max(peak, P.v[i].x());
-  }
-  REQUIRE(fluid.size() >= 12 * 19);
-  m.steady = series.l2Error("poiseuille", test::MorrisSeries::kSteady, fluid);
-  m.peakRatio = peak / 2.5e-5;
-  return m;
+  const test::MorrisStartUp m = test::runMorrisStartUp("poiseuille", wall, [&](const Particles& P) {
+    for (size_t i = 0; i < P.owned(); ++i) {
+      if (P.type[i] == 1) peak = std::max(peak, P.v[i].x());
+    }
+  });
+  return {m, peak / 2.5e-5};
 }
 
 }  // namespace
