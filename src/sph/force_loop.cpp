@@ -302,7 +302,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   if (config.energy) terms |= kEnergy;
   if (config.diffusionDelta) {
     terms |= kDiffusion, data.delta = *config.diffusionDelta;
-    needs.soundSpeed = true;
+    needs.diffusion = true;
   }
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
   // A run rounded up to whole vectors reads at most kLanes - 1 entries past the particles.

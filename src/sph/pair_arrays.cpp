@@ -18,7 +18,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   }
   size(rho, 1.0), size(mass, 0.0), size(pOverRho2, 0.0);
   if (needs.tensile) size(tensileR, 0.0);
-  if (needs.soundSpeed) size(soundSpeed, 0.0), size(volume, 0.0);
+  if (needs.diffusion) size(soundSpeed, 0.0), size(volume, 0.0);
   const std::uint32_t* from = order ? order->data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
@@ -32,7 +32,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
     mass[k] = P.mass[i];
     pOverRho2[k] = p * inverseRho2;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i], volume[k] = P.mass[i] / r;
+    if (needs.diffusion) soundSpeed[k] = P.soundSpeed[i], volume[k] = P.mass[i] / r;
   }
 }
 

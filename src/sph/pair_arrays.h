@@ -20,7 +20,7 @@ struct PairArrays {
   std::vector<double> volume;      // m/ρ, for δ-SPH (a division per particle, not per pair)
 
   struct Needs {
-    bool velocity = false, tensile = false, soundSpeed = false;
+    bool velocity = false, tensile = false, diffusion = false;  // diffusion: c and m/ρ
     double tensileEpsilon = 0.0;
   };
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
