@@ -20,10 +20,21 @@ void NeighborRanges::build(const Particles& P, int dimension, double cutoff) {
     sortedIndex_[order_[k]] = static_cast<std::uint32_t>(k);
     identity_ = identity_ && order_[k] == k;
   }
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  runs_.assign(static_cast<size_t>(n) * runsPerParticle_, Run{0, 0});
   const auto& dims = grid_.dims();
   const auto& start = grid_.start();
+  const size_t columns = static_cast<size_t>(dims[1]) * dims[2];
+  columnStart_.resize(columns + 1);
+  const int colours = dimension == 3 ? 6 : 2;
+  byColour_.assign(colours, {});
+  for (size_t c = 0; c <= columns; ++c) columnStart_[c] = start[c * dims[0]];
+  for (size_t c = 0; c < columns; ++c) {
+    if (columnStart_[c + 1] == columnStart_[c]) continue;
+    const int y = static_cast<int>(c % dims[1]), z = static_cast<int>(c / dims[1]);
+    const int colour = dimension == 3 ? y % 3 + 3 * (z % 2) : y % 2;
+    byColour_[colour].push_back(static_cast<std::uint32_t>(c));
+  }
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  runs_.assign(static_cast<size_t>(n) * runsPerParticle_, Run{0, 0});
   const double cut2 = cutoff * cutoff;
   const int zlo = dimension == 3 ? -1 : 0, zhi = dimension == 3 ? 1 : 0;
   // The distance from coordinate v to cell column c in direction d (0 inside).

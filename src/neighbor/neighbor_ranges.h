@@ -33,6 +33,16 @@ class NeighborRanges {
   std::uint64_t candidates() const { return candidates_; }  // all runs' lengths together
   double cutoff() const { return cutoff_; }
 
+  // The stripes (2D) or columns (3D) of the sort, grouped for a pair loop that applies
+  // Newton's third law: a centre particle then visits only candidates later in the sorted
+  // order and adds each pair's reaction to them, which lie in its own column or in the later
+  // columns among its neighbours ((y+1) in 2D; (y+1, z), (y-1..y+1, z+1) in 3D). Two columns of
+  // one colour never write to the same column (colour y mod 2 in 2D; y mod 3 + 3 (z mod 2) in
+  // 3D), so the columns of a colour can run in parallel, one colour after another. Column c
+  // holds sorted positions columnStart(c) .. columnStart(c + 1) - 1.
+  const std::vector<std::vector<std::uint32_t>>& columnsByColour() const { return byColour_; }
+  std::uint32_t columnStart(size_t c) const { return columnStart_[c]; }
+
   // The cells the sort uses (also for ordering owned particles in memory the same way).
   static Vec3 cellSize(int dimension, double cutoff);
 
@@ -40,6 +50,8 @@ class NeighborRanges {
   CellGrid grid_;
   std::vector<std::uint32_t> order_, sortedIndex_;
   std::vector<Run> runs_;
+  std::vector<std::uint32_t> columnStart_;
+  std::vector<std::vector<std::uint32_t>> byColour_;
   int runsPerParticle_ = 3;
   bool identity_ = true;
   std::uint64_t candidates_ = 0;

@@ -23,12 +23,18 @@ enum Term : unsigned {
   kAllTerms = 1u << 6,
 };
 
+// Where the half-pair loop adds each pair's reaction: one entry per sorted position.
+struct Reactions {
+  double *f0, *f1, *f2, *drho, *de;
+};
+
 // Either neighbour structure: the index list (type-filtered scenes) or the sorted runs.
 struct LoopData {
   const PairArrays& A;
   const NeighborList* list;
   const NeighborRanges* ranges;
-  Particles& P;  // receives f, drho and de of the owned particles
+  Particles& P;         // receives f, drho and de of the owned particles
+  Reactions reactions;  // the half-pair loop's sums (sorted order)
   double h;
   // artVisc
   double alpha, beta, cab, eta2;
@@ -89,7 +95,7 @@ class PairTerms {
 
   // The centre particle's values, read once for all its pairs.
   struct Centre {
-    double x0, x1, x2, v0, v1, v2, rho, pr, R, c;
+    double x0, x1, x2, v0, v1, v2, rho, pr, R, c, mass, volume;
   };
   Centre centre(std::int64_t a) const {
     return {x0[a],
@@ -101,19 +107,28 @@ class PairTerms {
             rho[a],
             pr[a],
             tensCorr ? R[a] : 0.0,
-            diffusion ? c[a] : 0.0};
+            diffusion ? c[a] : 0.0,
+            mass[a],
+            diffusion ? volume[a] : 0.0};
   }
 
-  // What the pair (a, b) adds to a's sums; nothing unless `valid` and r < 2h.
-  [[gnu::always_inline]] Sums pair(const Centre& a, std::int64_t b, bool valid) const {
-    Sums out;
+  // One pair's terms before the masses are applied, split so that both particles' shares
+  // follow: s is antisymmetric (a gets m_b s, b gets −m_a s, so that f = m dv/dt of the pair
+  // sums to zero), continuity's F v_ab·x_ab is symmetric (a gets m_b times it, b m_a), δ-SPH's
+  // δ h c̄ (ρ_a − ρ_b) F is antisymmetric (a gets V_b times it, b −V_a) and the energy shares
+  // are (P/ρ² + Π/2) F v_ab·x_ab of each side. All zero unless `valid` and r < 2h.
+  struct Pieces {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, continuity = 0.0, diffusion = 0.0, energyA = 0.0,
+           energyB = 0.0;
+  };
+  [[gnu::always_inline]] Pieces pieces(const Centre& a, std::int64_t b, bool valid) const {
+    Pieces out;
     const double dx0 = a.x0 - x0[b], dx1 = a.x1 - x1[b], dx2 = z ? a.x2 - x2[b] : 0.0;
     const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
     const double r = std::sqrt(r2);
     const bool inside = valid & (r2 < cut2);
     // ∇_a W_ab = F x_ab.
     const double F = inside ? kernel.gradFactorInside(r) : 0.0;
-    const double mb = mass[b];
     double scalar = a.pr + pr[b];
     double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
     if constexpr (needVelocity) {
@@ -135,7 +150,10 @@ class PairTerms {
     // positive. The average (P_a/ρ_a² + P_b/ρ_b²)/2 conserves the same total energy but lets a
     // cold particle beside a hot one lose energy to its neighbour's pressure and go negative
     // (share/validation/strong_shock: p < 0 within 7 steps).
-    if constexpr (energy) out.de += mb * (a.pr + 0.5 * Pi) * F * vr;
+    if constexpr (energy) {
+      const double work = F * vr;
+      out.energyA = (a.pr + 0.5 * Pi) * work, out.energyB = (pr[b] + 0.5 * Pi) * work;
+    }
     if constexpr (tensCorr) {
       // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
       // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
@@ -143,17 +161,30 @@ class PairTerms {
       const double fSquared = f * f;
       scalar += (a.R + R[b]) * fSquared * fSquared;
     }
-    const double pressure = mb * scalar * F;
-    out.f0 -= pressure * dx0, out.f1 -= pressure * dx1;
-    if constexpr (z) out.f2 -= pressure * dx2;
+    const double pressure = scalar * F;
+    out.s0 = -pressure * dx0, out.s1 = -pressure * dx1;
+    if constexpr (z) out.s2 = -pressure * dx2;
     if constexpr (laminar) {
-      const double l = mb * nu * (a.rho + rho[b]) / (a.rho * rho[b]) * F * r2 / (r2 + laminarEta2);
-      out.f0 += l * dv0, out.f1 += l * dv1;
-      if constexpr (z) out.f2 += l * dv2;
+      const double l = nu * (a.rho + rho[b]) / (a.rho * rho[b]) * F * r2 / (r2 + laminarEta2);
+      out.s0 += l * dv0, out.s1 += l * dv1;
+      if constexpr (z) out.s2 += l * dv2;
     }
-    if constexpr (continuity) out.drho += mb * F * vr;
-    // 2 δ h c̄_ab (ρ_a − ρ_b) F m_b/ρ_b with c̄_ab = (c_a + c_b)/2.
-    if constexpr (diffusion) out.drho += deltaH * (a.c + c[b]) * (a.rho - rho[b]) * F * volume[b];
+    if constexpr (continuity) out.continuity = F * vr;
+    // δ h (c_a + c_b) (ρ_a − ρ_b) F = 2 δ h c̄_ab (ρ_a − ρ_b) F.
+    if constexpr (diffusion) out.diffusion = deltaH * (a.c + c[b]) * (a.rho - rho[b]) * F;
+    return out;
+  }
+
+  // What the pair (a, b) adds to a's sums.
+  [[gnu::always_inline]] Sums pair(const Centre& a, std::int64_t b, bool valid) const {
+    const Pieces p = pieces(a, b, valid);
+    const double mb = mass[b];
+    Sums out;
+    out.f0 = mb * p.s0, out.f1 = mb * p.s1;
+    if constexpr (z) out.f2 = mb * p.s2;
+    if constexpr (continuity) out.drho += mb * p.continuity;
+    if constexpr (diffusion) out.drho += p.diffusion * volume[b];
+    if constexpr (energy) out.de = mb * p.energyA;
     return out;
   }
 
@@ -188,6 +219,60 @@ class PairTerms {
       }
       sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
     }
+  }
+
+  // Newton's third law over sorted runs: the centre (sorted position a) visits only the
+  // candidates after it, so each pair is evaluated once, and adds the pair's share of the
+  // other particle into `out` at its position. Those positions lie in a's own column or in
+  // later neighbouring columns (NeighborRanges::columnsByColour). The lanes past a run's end
+  // are masked stores, not additions of zero: those entries may belong to a column that
+  // another thread is writing. The centre's own sums go to out at a when it is done.
+  [[gnu::always_inline]] void sumHalfRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
+                                          const Reactions& out) const {
+    const Centre ca = centre(a);
+    double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+    for (int r = 0; r < runs; ++r) {
+      const std::int64_t begin = std::max<std::int64_t>(run[r].start, a + 1);
+      const std::int64_t length = static_cast<std::int64_t>(run[r].start) + run[r].length - begin;
+      if (length <= 0) continue;
+      const std::int64_t count = (length + kLanes - 1) / kLanes * kLanes;
+      double* const o0 = out.f0 + begin;
+      double* const o1 = out.f1 + begin;
+      double* const o2 = z ? out.f2 + begin : nullptr;
+      double* const oRho = continuity || diffusion ? out.drho + begin : nullptr;
+      double* const oE = energy ? out.de + begin : nullptr;
+#pragma omp simd reduction(+ : f0, f1, f2, drho, de)
+      for (std::int64_t k = 0; k < count; ++k) {
+        const std::int64_t b = begin + k;
+        const bool valid = k < length;
+        const Pieces p = pieces(ca, b, valid);
+        const double mb = mass[b];
+        f0 += mb * p.s0, f1 += mb * p.s1;
+        if constexpr (z) f2 += mb * p.s2;
+        double rhoA = 0.0, rhoB = 0.0;
+        if constexpr (continuity) rhoA += mb * p.continuity, rhoB += ca.mass * p.continuity;
+        if constexpr (diffusion) rhoA += p.diffusion * volume[b], rhoB -= p.diffusion * ca.volume;
+        if constexpr (continuity || diffusion) drho += rhoA;
+        if constexpr (energy) de += mb * p.energyA;
+        if (valid) {
+          o0[k] -= ca.mass * p.s0, o1[k] -= ca.mass * p.s1;
+          if constexpr (z) o2[k] -= ca.mass * p.s2;
+          if constexpr (continuity || diffusion) oRho[k] += rhoB;
+          if constexpr (energy) oE[k] += ca.mass * p.energyB;
+        }
+      }
+    }
+    out.f0[a] += f0, out.f1[a] += f1;
+    if constexpr (z) out.f2[a] += f2;
+    if constexpr (continuity || diffusion) out.drho[a] += drho;
+    if constexpr (energy) out.de[a] += de;
+  }
+
+  // Writes the half-pair sums of owned particle i, whose sorted position is a.
+  void storeReactions(Particles& P, size_t i, std::int64_t a, const Reactions& s) const {
+    P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
+    if constexpr (continuity || diffusion) P.drho[i] = s.drho[a];
+    if constexpr (energy) P.de[i] = s.de[a];
   }
 
   // Writes the sums of owned particle i, whose arrays entry is a.
@@ -238,20 +323,66 @@ void rangeLoop(const LoopData& d) {
   }
 }
 
+// Over the sorted runs with Newton's third law: each pair once, its reaction added to the
+// later particle. The columns of one colour run in parallel, the colours one after another,
+// and each column in sorted order by one thread, so the order of every sum, and the result,
+// does not depend on the thread count. Only without ghosts: a ghost's share would belong to
+// its source, and a pair with a ghost would also be met from the other side of the box.
+template <typename Kernel, unsigned Terms>
+void halfRangeLoop(const LoopData& d) {
+  const PairTerms<Kernel, Terms> terms(d);
+  const NeighborRanges& ranges = *d.ranges;
+  const Reactions out = d.reactions;
+  const int runs = ranges.runsPerParticle();
+  const std::uint32_t* order = ranges.order().data();
+  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+  constexpr bool z = PairTerms<Kernel, Terms>::z;
+  constexpr bool density = (Terms & kContinuity) || (Terms & kDiffusion);
+  constexpr bool energy = Terms & kEnergy;
+#pragma omp parallel firstprivate(terms)
+  {
+#pragma omp for schedule(static)
+    for (std::int64_t a = 0; a < n; ++a) {
+      out.f0[a] = 0.0, out.f1[a] = 0.0;
+      if constexpr (z) out.f2[a] = 0.0;
+      if constexpr (density) out.drho[a] = 0.0;
+      if constexpr (energy) out.de[a] = 0.0;
+    }
+    for (const std::vector<std::uint32_t>& columns : ranges.columnsByColour()) {
+      const std::int64_t count = static_cast<std::int64_t>(columns.size());
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t j = 0; j < count; ++j) {
+        const std::int64_t end = ranges.columnStart(columns[j] + 1);
+        for (std::int64_t a = ranges.columnStart(columns[j]); a < end; ++a) {
+          terms.sumHalfRuns(a, ranges.runs(order[a]), runs, out);
+        }
+      }
+    }
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      terms.storeReactions(d.P, static_cast<size_t>(i), ranges.sortedIndex(i), out);
+    }
+  }
+}
+
 using LoopFunction = void (*)(const LoopData&);
 
-template <typename Kernel, bool Ranges, size_t... I>
+enum class Traversal { List, Runs, HalfRuns };
+
+template <typename Kernel, Traversal T, size_t... I>
 constexpr std::array<LoopFunction, kAllTerms> loopTable(std::index_sequence<I...>) {
-  if constexpr (Ranges) {
+  if constexpr (T == Traversal::HalfRuns) {
+    return {&halfRangeLoop<Kernel, static_cast<unsigned>(I)>...};
+  } else if constexpr (T == Traversal::Runs) {
     return {&rangeLoop<Kernel, static_cast<unsigned>(I)>...};
   } else {
     return {&listLoop<Kernel, static_cast<unsigned>(I)>...};
   }
 }
 
-template <typename Kernel, bool Ranges>
+template <typename Kernel, Traversal T>
 LoopFunction selectLoop(unsigned terms) {
-  static constexpr auto table = loopTable<Kernel, Ranges>(std::make_index_sequence<kAllTerms>{});
+  static constexpr auto table = loopTable<Kernel, T>(std::make_index_sequence<kAllTerms>{});
   return table[terms];
 }
 
@@ -286,7 +417,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
                 double deltaP, PairArrays& arrays) {
   unsigned terms = 0;
   PairArrays::Needs needs;
-  LoopData data{arrays, list, ranges, P, pair.h, 0, 0, 0, 0, 0, 0, 0};
+  LoopData data{arrays, list, ranges, P, Reactions{}, pair.h, 0, 0, 0, 0, 0, 0, 0};
   if (pair.artVisc) {
     terms |= kArtVisc;
     data.alpha = pair.artVisc->alpha, data.beta = pair.artVisc->beta;
@@ -308,12 +439,26 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   // A run rounded up to whole vectors reads at most kLanes - 1 entries past the particles.
   arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr,
               ranges ? 8 : 0);
+  const bool halfRuns = ranges && P.ghosts() == 0;
+  if (halfRuns) {
+    // Sized for the fields this scene sums, so a 2D scene holds no z and no unused field.
+    const auto sized = [&](int field, bool used) {
+      std::vector<double>& sums = arrays.reactions[static_cast<size_t>(field)];
+      sums.resize(used ? P.size() : 0);
+      return used ? sums.data() : nullptr;
+    };
+    data.reactions =
+        Reactions{sized(0, true), sized(1, true), sized(2, dimension == 3),
+                  sized(3, terms & (kContinuity | kDiffusion)), sized(4, terms & kEnergy)};
+  }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
-    if (ranges) {
-      selectLoop<Kernel, true>(terms)(data);
+    if (!ranges) {
+      selectLoop<Kernel, Traversal::List>(terms)(data);
+    } else if (halfRuns) {
+      selectLoop<Kernel, Traversal::HalfRuns>(terms)(data);
     } else {
-      selectLoop<Kernel, false>(terms)(data);
+      selectLoop<Kernel, Traversal::Runs>(terms)(data);
     }
   });
 }

@@ -18,6 +18,9 @@ struct PairArrays {
   std::vector<double> tensileR;    // Monaghan (2000) R = ε |P|/ρ² where P < 0, else 0
   std::vector<double> soundSpeed;  // c, for δ-SPH's c̄_ab
   std::vector<double> volume;      // m/ρ, for δ-SPH (a division per particle, not per pair)
+  // Where the pair loop that applies Newton's third law sums each particle's f/m (per
+  // dimension), dρ/dt and de/dt, in sorted order; sized by the loop for the fields it sums.
+  std::array<std::vector<double>, 5> reactions;
 
   struct Needs {
     bool velocity = false, tensile = false, diffusion = false;  // diffusion: c and m/ρ
