@@ -1,5 +1,7 @@
 // The sorted candidate runs hold every neighbour within the cutoff exactly once, and the pair
 // loop over them gives the forces of the loop over the index list.
+#include <omp.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -75,43 +77,72 @@ TEST_CASE("the pair loop over candidate runs equals the loop over the index list
           "[neighbor][pair]") {
   for (int dimension : {2, 3}) {
     for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
-      INFO(dimension << "D, kernel " << static_cast<int>(kernel));
-      const double dx = 0.001;
-      Particles byList = randomPatch(dimension, dimension == 2 ? 24 : 9, dx, 5);
-      PairSphParams pair;
-      pair.kernel = kernel;
-      pair.h = 1.3 * dx;
-      pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, 0.01 * pair.h * pair.h};
-      pair.tensCorr = TensileCorrection{0.2, std::nullopt};
-      pair.laminarVisc = LaminarViscosity{1e-6};
-      PhysicsConfig config;
-      config.continuity = config.energy = true;
-      config.diffusionDelta = 0.1;
-      Particles byRuns = byList;
-      const double cutoff = 2.2 * pair.h;
-      NeighborList list;
-      list.build(byList, dimension, cutoff, {}, 0);
-      computePairForces(byList, list, pair, config, dimension, dx);
-      NeighborRanges ranges;
-      ranges.build(byRuns, dimension, cutoff);
-      PairArrays arrays;
-      computePairForces(byRuns, ranges, pair, config, dimension, dx, arrays);
-      double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;
-      for (size_t i = 0; i < byList.owned(); ++i) {
-        fScale = std::max(fScale, byList.f[i].norm());
-        rhoScale = std::max(rhoScale, std::abs(byList.drho[i]));
-        eScale = std::max(eScale, std::abs(byList.de[i]));
+      for (bool ghosts : {false, true}) {
+        INFO(dimension << "D, kernel " << static_cast<int>(kernel) << (ghosts ? ", ghosts" : ""));
+        const double dx = 0.001;
+        const int perSide = dimension == 2 ? 24 : 9;
+        Particles byList = randomPatch(dimension, perSide, dx, 5);
+        if (ghosts) {
+          // Images of the lowest rows above the top, as a periodic y boundary makes them.
+          for (size_t i = 0; i < byList.owned(); ++i) {
+            if (byList.x[i][1] < 3.0 * dx) byList.addGhost(i, Vec3(0.0, perSide * dx, 0.0));
+          }
+          byList.refreshGhosts();
+          REQUIRE(byList.ghosts() > 0);
+        }
+        PairSphParams pair;
+        pair.kernel = kernel;
+        pair.h = 1.3 * dx;
+        pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, 0.01 * pair.h * pair.h};
+        pair.tensCorr = TensileCorrection{0.2, std::nullopt};
+        pair.laminarVisc = LaminarViscosity{1e-6};
+        PhysicsConfig config;
+        config.continuity = config.energy = true;
+        config.diffusionDelta = 0.1;
+        Particles byRuns = byList;
+        const double cutoff = 2.2 * pair.h;
+        NeighborList list;
+        list.build(byList, dimension, cutoff, {}, 0);
+        computePairForces(byList, list, pair, config, dimension, dx);
+        NeighborRanges ranges;
+        ranges.build(byRuns, dimension, cutoff);
+        PairArrays arrays;
+        computePairForces(byRuns, ranges, pair, config, dimension, dx, arrays);
+        double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;
+        for (size_t i = 0; i < byList.owned(); ++i) {
+          fScale = std::max(fScale, byList.f[i].norm());
+          rhoScale = std::max(rhoScale, std::abs(byList.drho[i]));
+          eScale = std::max(eScale, std::abs(byList.de[i]));
+        }
+        REQUIRE(fScale > 0.0);
+        REQUIRE(rhoScale > 0.0);
+        REQUIRE(eScale > 0.0);
+        double worst = 0.0;
+        for (size_t i = 0; i < byList.owned(); ++i) {
+          worst = std::max({worst, (byList.f[i] - byRuns.f[i]).norm() / fScale,
+                            std::abs(byList.drho[i] - byRuns.drho[i]) / rhoScale,
+                            std::abs(byList.de[i] - byRuns.de[i]) / eScale});
+        }
+        CHECK(worst < 1e-12);  // the same sums in another order
+        if (ghosts) continue;
+        // Without ghosts the runs' loop applies Newton's third law (each pair once): the pair
+        // forces sum to zero and, with the columns coloured, two threads give the same bits.
+        Vec3 total = Vec3::Zero();
+        for (size_t i = 0; i < byRuns.owned(); ++i) total += byRuns.f[i];
+        INFO("net pair force / largest force " << total.norm() / fScale);
+        CHECK(total.norm() < 1e-12 * fScale);
+        const int threads = omp_get_max_threads();
+        omp_set_num_threads(2);
+        Particles twoThreads = byRuns;
+        computePairForces(twoThreads, ranges, pair, config, dimension, dx, arrays);
+        omp_set_num_threads(threads);
+        bool identical = true;
+        for (size_t i = 0; i < byRuns.owned(); ++i) {
+          identical = identical && twoThreads.f[i] == byRuns.f[i] &&
+                      twoThreads.drho[i] == byRuns.drho[i] && twoThreads.de[i] == byRuns.de[i];
+        }
+        CHECK(identical);
       }
-      REQUIRE(fScale > 0.0);
-      REQUIRE(rhoScale > 0.0);
-      REQUIRE(eScale > 0.0);
-      double worst = 0.0;
-      for (size_t i = 0; i < byList.owned(); ++i) {
-        worst = std::max({worst, (byList.f[i] - byRuns.f[i]).norm() / fScale,
-                          std::abs(byList.drho[i] - byRuns.drho[i]) / rhoScale,
-                          std::abs(byList.de[i] - byRuns.de[i]) / eScale});
-      }
-      CHECK(worst < 1e-12);  // the same sums in another order
     }
   }
 }
