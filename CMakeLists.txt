@@ -21,8 +21,13 @@ pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 # -Wno-restrict: GCC 12 reports false positives in std::string concatenation (GCC PR 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
 # The pair loop is written for the vectoriser: let it use the whole instruction set of the
-# machine that builds it (AVX-512 on the machines we run on) and a square root without errno.
-# Turn SPH_NATIVE off to build a binary for other machines.
+# machine that builds it and a square root without errno. Turn SPH_NATIVE off to build a
+# binary for other machines.
+# -fno-trapping-math for the pair loop: its masked lanes compute terms whose result a select
+# discards, and without AVX-512's masked arithmetic GCC vectorises that only when it may assume
+# that floating-point operations do not trap (sph never enables FP traps; non-finite values
+# are caught by the run checks). On an AVX2 machine the loop stays scalar without it.
+set(SPH_PAIR_LOOP_OPTIONS -fno-trapping-math)
 option(SPH_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 if(SPH_NATIVE)
   add_compile_options(-march=native)
@@ -31,10 +36,11 @@ if(SPH_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-march=native -mprefer-vector-width=512" SPH_HAS_512_BIT_PREFERENCE)
   if(SPH_HAS_512_BIT_PREFERENCE)
-    set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
-                                "-mprefer-vector-width=512")
+    list(APPEND SPH_PAIR_LOOP_OPTIONS -mprefer-vector-width=512)
   endif()
 endif()
+set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
+                            "${SPH_PAIR_LOOP_OPTIONS}")
 add_compile_options(-fno-math-errno)
 
 # The engine and shell as a library: everything under src/ but main.cpp.
