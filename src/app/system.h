@@ -10,6 +10,7 @@
 #include "domain/lattice.h"
 #include "domain/region.h"
 #include "fixes/fix.h"
+#include "neighbor/neighbor_build_record.h"
 #include "neighbor/neighbor_settings.h"
 #include "output/compute.h"
 #include "output/dump.h"
@@ -44,6 +45,7 @@ struct System {
   std::vector<std::unique_ptr<Compute>> computes;
   std::vector<std::unique_ptr<Dump>> dumps;
   NeighborSettings neighbor;
+  NeighborBuildRecord lastBuild;  // how the last run left its neighbour structures
   ThermoSettings thermo;
 
   std::int64_t step = 0;

@@ -1,9 +1,11 @@
 #include "run/neighbor_manager.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "neighbor/cell_grid.h"
 #include "neighbor/periodic_ghosts.h"
+#include "run/run_state_digest.h"
 
 namespace sph {
 
@@ -25,6 +27,41 @@ void shrinkWrap(System& system) {
 }
 }  // namespace
 
+bool NeighborManager::start(System& system) {
+  NeighborBuildRecord& record = system.lastBuild;
+  Particles& P = system.particles;
+  const bool continues = record.stateDigest != 0 && record.cutoff == support_ + skin_ &&
+                         record.positions.size() == P.owned() &&
+                         record.stateDigest == runStateDigest(system);
+  if (!continues) {
+    rebuild(system);
+    return false;
+  }
+  // Sort the positions of that build again: they were sorted then, so the order stays, and
+  // the runs, the ghosts and the list come out as they were. Then the particles go back to
+  // where they are now.
+  P.clearGhosts();
+  const std::int64_t step = record.step;
+  std::vector<Vec3> now(P.x.begin(), P.x.end());
+  std::copy(record.positions.begin(), record.positions.end(), P.x.begin());
+  const std::int64_t currentStep = system.step;
+  system.step = step;
+  rebuild(system);
+  system.step = currentStep;
+  for (size_t k = 0; k < lastPermutation_.size(); ++k) {
+    if (lastPermutation_[k] != k) {
+      throw std::logic_error("neighbour restart: the positions of the last build re-sorted");
+    }
+  }
+  std::copy(now.begin(), now.end(), P.x.begin());
+  P.refreshGhosts();
+  return true;
+}
+
+void NeighborManager::finish(System& system, bool valid) const {
+  system.lastBuild.stateDigest = valid ? runStateDigest(system) : 0;
+}
+
 void NeighborManager::rebuild(System& system) {
   Particles& P = system.particles;
   const double cutoff = support_ + skin_;
@@ -40,8 +77,11 @@ void NeighborManager::rebuild(System& system) {
   createPeriodicGhosts(P, system.box, system.dimension, cutoff);
   ranges_.build(P, system.dimension, cutoff);
   if (needList_) list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
-  positionsAtBuild_.assign(P.x.begin(), P.x.begin() + static_cast<std::ptrdiff_t>(P.owned()));
-  stepOfBuild_ = system.step;
+  NeighborBuildRecord& record = system.lastBuild;
+  record.positions.assign(P.x.begin(), P.x.begin() + static_cast<std::ptrdiff_t>(P.owned()));
+  record.step = system.step;
+  record.cutoff = cutoff;
+  record.stateDigest = 0;
   ++builds_;
 }
 
@@ -51,16 +91,17 @@ double NeighborManager::candidatePairs() const {
 
 bool NeighborManager::due(const System& system) const {
   const NeighborSettings& s = system.neighbor;
-  const std::int64_t since = system.step - stepOfBuild_;
+  const std::int64_t since = system.step - system.lastBuild.step;
   if (since < s.delay || since % std::max(1, s.every) != 0) return false;
   if (!s.check) return true;
   const Particles& P = system.particles;
   const double limit2 = 0.25 * skin_ * skin_;
+  const std::vector<Vec3>& positionsAtBuild = system.lastBuild.positions;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::int64_t i = 0; i < n; ++i) {
-    largest = std::max(largest, (P.x[i] - positionsAtBuild_[i]).squaredNorm());
+    largest = std::max(largest, (P.x[i] - positionsAtBuild[i]).squaredNorm());
   }
   return largest > limit2;
 }

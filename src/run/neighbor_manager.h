@@ -15,7 +15,8 @@ namespace sph {
 // ghosts and, at cutoff 2h + skin, sorts the candidate runs that the pair loop reads and, only
 // where the scene needs it, the index list: for fixes that read neighbours (summation density,
 // Shepard, shifting) and for type pairs that do not interact (pair_coeff), which runs cannot
-// leave out.
+// leave out. The positions and step of the last build live in System::lastBuild, so that
+// they outlast the run.
 class NeighborManager {
  public:
   // listForFixes: a fix reads the list; listForPairs: the pair loop must use it.
@@ -24,6 +25,14 @@ class NeighborManager {
     needList_ = listForFixes || listForPairs, pairsUseList_ = listForPairs;
   }
   void rebuild(System& system);
+  // The first build of a run: where the state is exactly as the last run left it (the same
+  // runStateDigest and cutoff), the structures of that run's last build are rebuilt from its
+  // positions (System::lastBuild), so the run continues as if it had never stopped;
+  // otherwise a fresh rebuild. Returns true when it continues.
+  bool start(System& system);
+  // Records in System::lastBuild that the run leaves the state here (at the end of a run or
+  // at an interrupt between steps), or, with valid false, that it must not be continued.
+  void finish(System& system, bool valid) const;
   // Rebuilds when due, otherwise refreshes the ghosts; returns true on a rebuild.
   bool update(System& system, bool force);
   bool hasList() const { return needList_; }
@@ -43,10 +52,9 @@ class NeighborManager {
   NeighborList list_;
   NeighborRanges ranges_;
   bool needList_ = false, pairsUseList_ = false;
-  std::vector<Vec3> positionsAtBuild_;
   std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;
-  std::int64_t stepOfBuild_ = 0, builds_ = 0;
+  std::int64_t builds_ = 0;
 };
 
 }  // namespace sph

@@ -51,6 +51,7 @@ class Runner {
   PairArrays pairArrays_;
   StepRollback rollback_;
   double deltaP_ = 0.0;
+  bool continuation_ = false;  // the run continues the last one exactly
   RunStats stats_;
   Clock::time_point start_, lastProgress_;
   std::int64_t lastThermoStep_ = -1;
@@ -68,7 +69,7 @@ void Runner::setup() {
       allInteract = allInteract && system_.pairInteracts(i, j);
   }
   neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList, !allInteract);
-  neighbors_.rebuild(system_);
+  continuation_ = neighbors_.start(system_);
 }
 
 // Density updates, equations of state, the pair loop and the post-force fixes.
@@ -141,17 +142,21 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   start_ = lastProgress_ = Clock::now();
   setup();
   RunContext context{system_, session_.log(), neighbors_.list(), config_, deltaP_};
-  computeForces(context);
+  // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
+  // corrected state at the end of the last step they would differ, so a run that continues
+  // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
+  if (!continuation_) computeForces(context);
   for (const auto& fix : system_.fixes) fix->setup(context);
   Log& log = session_.log();
   ExpressionHost& host = session_.expressionHost();
   if (firstChunk) {
     log.message(fmt::format(
         "Setting up run: {} particles ({} ghosts), {} candidate neighbour pairs, cutoff {:.6g} m "
-        "(skin {:.6g} m), {} OpenMP threads",
+        "(skin {:.6g} m), {} OpenMP threads{}",
         system_.particles.owned(), system_.particles.ghosts(),
         static_cast<std::uint64_t>(neighbors_.candidatePairs()), neighbors_.ranges().cutoff(),
-        neighbors_.skin(), omp_get_max_threads()));
+        neighbors_.skin(), omp_get_max_threads(),
+        continuation_ ? "; continues the last run (its neighbours and forces)" : ""));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
   output(firstChunk);
@@ -159,6 +164,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   for (std::int64_t k = 0; k < steps; ++k) {
     if (interruptRequested.exchange(false)) {
       log.clearProgress();
+      neighbors_.finish(system_, true);  // between steps: the state is consistent
       throw RunError(
           fmt::format("run: interrupted (Ctrl-C) after {} of {} steps; the state is "
                       "that of step {}",
@@ -172,6 +178,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
       log.clearProgress();
       rollback_.restore(system_.particles);
       system_.step = stepBefore, system_.time = timeBefore, system_.dt = dtBefore;
+      neighbors_.finish(system_, false);
       throw;
     }
     stats_.stepsPerSecond =
@@ -181,6 +188,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     showProgress(k + 1, steps);
   }
   log.clearProgress();
+  neighbors_.finish(system_, true);
   totals.builds += neighbors_.builds();
   if (!lastChunk) return;
   const std::string footer = thermoFooter(system_.thermo);
