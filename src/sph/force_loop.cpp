@@ -224,9 +224,12 @@ class PairTerms {
   // Newton's third law over sorted runs: the centre (sorted position a) visits only the
   // candidates after it, so each pair is evaluated once, and adds the pair's share of the
   // other particle into `out` at its position. Those positions lie in a's own column or in
-  // later neighbouring columns (NeighborRanges::columnsByColour). The lanes past a run's end
-  // are masked stores, not additions of zero: those entries may belong to a column that
-  // another thread is writing. The centre's own sums go to out at a when it is done.
+  // later neighbouring columns (NeighborRanges::columnsByColour). Unlike sumRuns, the loop
+  // stops at the run's end and leaves the remainder to the compiler: entries past the end may
+  // belong to a column that another thread is writing, so they must not be stored to, even
+  // with zero, and masked stores cost more than the remainder (on AMD Zen 1, without
+  // AVX-512, the whole step took 1.45 times as long with them). The centre's own sums go to
+  // out at a when it is done.
   [[gnu::always_inline]] void sumHalfRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
                                           const Reactions& out) const {
     const Centre ca = centre(a);
@@ -235,17 +238,15 @@ class PairTerms {
       const std::int64_t begin = std::max<std::int64_t>(run[r].start, a + 1);
       const std::int64_t length = static_cast<std::int64_t>(run[r].start) + run[r].length - begin;
       if (length <= 0) continue;
-      const std::int64_t count = (length + kLanes - 1) / kLanes * kLanes;
       double* const o0 = out.f0 + begin;
       double* const o1 = out.f1 + begin;
       double* const o2 = z ? out.f2 + begin : nullptr;
       double* const oRho = continuity || diffusion ? out.drho + begin : nullptr;
       double* const oE = energy ? out.de + begin : nullptr;
 #pragma omp simd reduction(+ : f0, f1, f2, drho, de)
-      for (std::int64_t k = 0; k < count; ++k) {
+      for (std::int64_t k = 0; k < length; ++k) {
         const std::int64_t b = begin + k;
-        const bool valid = k < length;
-        const Pieces p = pieces(ca, b, valid);
+        const Pieces p = pieces(ca, b, true);
         const double mb = mass[b];
         f0 += mb * p.s0, f1 += mb * p.s1;
         if constexpr (z) f2 += mb * p.s2;
@@ -254,12 +255,10 @@ class PairTerms {
         if constexpr (diffusion) rhoA += p.diffusion * volume[b], rhoB -= p.diffusion * ca.volume;
         if constexpr (continuity || diffusion) drho += rhoA;
         if constexpr (energy) de += mb * p.energyA;
-        if (valid) {
-          o0[k] -= ca.mass * p.s0, o1[k] -= ca.mass * p.s1;
-          if constexpr (z) o2[k] -= ca.mass * p.s2;
-          if constexpr (continuity || diffusion) oRho[k] += rhoB;
-          if constexpr (energy) oE[k] += ca.mass * p.energyB;
-        }
+        o0[k] -= ca.mass * p.s0, o1[k] -= ca.mass * p.s1;
+        if constexpr (z) o2[k] -= ca.mass * p.s2;
+        if constexpr (continuity || diffusion) oRho[k] += rhoB;
+        if constexpr (energy) oE[k] += ca.mass * p.energyB;
       }
     }
     out.f0[a] += f0, out.f1[a] += f1;
