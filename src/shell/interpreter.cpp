@@ -9,6 +9,7 @@
 #include "app/session.h"
 #include "core/error.h"
 #include "shell/args.h"
+#include "shell/text_check.h"
 #include "shell/words.h"
 
 namespace sph {
@@ -186,6 +187,19 @@ void Interpreter::executeTerminalLine(const std::string& line) {
 // Strips the comment, substitutes variables, splits into words and dispatches. Any error is
 // turned into a LocatedError showing the line and a caret under the offending word.
 void Interpreter::process(const std::string& raw, const std::string& where) {
+  // Neither is shown: a line that is not text, or is megabytes long, would garble the error.
+  if (raw.size() > kMaxLineLength) {
+    throw LocatedError(formatError(
+        fmt::format("input: expected a line of at most {} characters, got {} characters",
+                    kMaxLineLength, raw.size()),
+        where, "", -1, 0));
+  }
+  if (const auto at = firstNonTextByte(raw)) {
+    throw LocatedError(
+        formatError(fmt::format("input: expected text (UTF-8), got the byte 0x{:02x} at column {}",
+                                static_cast<unsigned char>(raw[*at]), *at + 1),
+                    where, "", -1, 0));
+  }
   echoLine(raw);
   const std::string uncommented = stripComment(raw);
   std::string line;

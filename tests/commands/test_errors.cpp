@@ -1,6 +1,7 @@
 // Exact error texts for a table of bad lines: the message, the location and the caret.
 #include <catch2/catch.hpp>
 
+#include "shell/text_check.h"
 #include "test_session.h"
 
 using sph::test::TestSession;
@@ -136,4 +137,24 @@ TEST_CASE("an error in a command run by if names the if's line", "[errors]") {
         "'-1' (in.test:2)\n"
         "  pair_style sph wendland -1\n"
         "                          ^^");
+}
+
+TEST_CASE("a line that is not text, or longer than 64 KiB, is refused without being shown",
+          "[errors]") {
+  TestSession t;
+  CHECK(t.errorOf(std::string("print a\x00 b", 9)) ==
+        "ERROR: input: expected text (UTF-8), got the byte 0x00 at column 8 (in.test:1)");
+  CHECK(t.errorOf("print caf\xc3") ==
+        "ERROR: input: expected text (UTF-8), got the byte 0xc3 at column 10 (in.test:1)");
+  CHECK(t.errorOf("print \xc0\xaf") ==  // an overlong '/'
+        "ERROR: input: expected text (UTF-8), got the byte 0xc0 at column 7 (in.test:1)");
+  CHECK(t.errorOf("print \xed\xa0\x80") ==  // a surrogate
+        "ERROR: input: expected text (UTF-8), got the byte 0xed at column 7 (in.test:1)");
+  // Well-formed UTF-8, tabs and triple-quoted newlines are text.
+  CHECK(t.errorOf("print \"caf\xc3\xa9 \xe2\x86\x92 \xf0\x9f\x8c\x8a\"\t# comment") == "");
+  const std::string longest = "print " + std::string(sph::kMaxLineLength - 6, 'a');
+  CHECK(t.errorOf(longest) == "");
+  CHECK(t.errorOf(longest + "a") ==
+        "ERROR: input: expected a line of at most 65536 characters, got 65537 characters "
+        "(in.test:1)");
 }
