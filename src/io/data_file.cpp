@@ -9,7 +9,9 @@
 #include <optional>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/parse_number.h"
+#include "io/atomic_file.h"
 
 namespace sph {
 
@@ -304,8 +306,6 @@ DataFileContents readDataFile(const std::string& path) {
 
 void writeDataFile(const std::string& path, const std::string& title, const Box& box, int ntypes,
                    const std::vector<double>& typeMass, const Particles& P) {
-  std::ofstream out(path);
-  if (!out) throw DataFileError(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
   const std::vector<double> masses = sectionMasses(ntypes, typeMass, P);
   std::string text = title + "\n\n";
   text += fmt::format("{} atoms\n{} atom types\n\n", P.owned(), ntypes);
@@ -332,9 +332,11 @@ void writeDataFile(const std::string& path, const std::string& title, const Box&
     text += fmt::format("{} {} {} {}\n", P.id[i], number(P.v[i].x()), number(P.v[i].y()),
                         number(P.v[i].z()));
   }
-  out << text;
-  out.close();
-  if (!out) throw DataFileError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+  try {
+    writeFileAtomically(path, text);
+  } catch (const RunError& e) {
+    throw DataFileError(e.what());
+  }
 }
 
 }  // namespace sph

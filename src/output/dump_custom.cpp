@@ -9,7 +9,7 @@
 
 #include "app/system.h"
 #include "core/error.h"
-#include "io/parent_folders.h"
+#include "io/atomic_file.h"
 #include "output/vtu_writer.h"
 
 namespace sph {
@@ -86,16 +86,12 @@ void DumpCustom::write(const System& system) {
   const std::string file = vtuStepFile(params_.file, system.step);
   try {
     const std::string text = dumpCustomSnapshot(system, groupBit(), params_.fields);
-    if (const auto e = createParentFolders(file)) {
-      throw RunError(fmt::format("cannot write '{}': cannot create folder '{}': {}", file,
-                                 e->folder, e->reason));
+    // A file per step is replaced whole; one file for all steps grows by whole frames.
+    if (perStep || !written_) {
+      writeFileAtomically(file, text);
+    } else {
+      appendToFile(file, text);
     }
-    const bool append = !perStep && written_;
-    std::ofstream out(file, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
-    if (!out) throw RunError(fmt::format("cannot write '{}': {}", file, std::strerror(errno)));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) throw RunError(fmt::format("cannot write '{}': {}", file, std::strerror(errno)));
     written_ = true;
   } catch (const RunError& e) {
     throw RunError(fmt::format("{}: {}", label_, e.what()));

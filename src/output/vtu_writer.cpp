@@ -19,6 +19,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/parent_folders.h"
 
 namespace sph {
@@ -125,31 +126,6 @@ std::string timeText(double t) {
   return fmt::format("{}", t);
 }
 }  // namespace
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const fs::path target(path);
-  if (const auto e = createParentFolders(path)) {
-    throw RunError(fmt::format("cannot write '{}': cannot create folder '{}': {}", path, e->folder,
-                               e->reason));
-  }
-  std::error_code ec;
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw RunError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      fs::remove(temporary, ec);
-      throw RunError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    }
-  }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw RunError(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
-}
 
 void writeVtu(const std::string& path, const VtuSnapshot& snapshot) {
   vtkSmartPointer<vtkUnstructuredGrid> grid;

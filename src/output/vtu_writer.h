@@ -66,8 +66,4 @@ class VtuCollection {
   std::vector<Item> items_;
 };
 
-// Writes `text` to `path` through a temporary file and a rename, creating missing parent
-// folders. Throws RunError "cannot write 'PATH': REASON".
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 }  // namespace sph

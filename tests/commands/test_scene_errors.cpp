@@ -327,8 +327,9 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
       // write_data
       {"", "write_data x.data",
        "write_data: no simulation box yet; use create_box or read_data first"},
-      {k2d, "write_data /nonexistent/dir/x.data",
-       "write_data: cannot open '/nonexistent/dir/x.data': No such file or directory"},
+      {k2d, "write_data /proc/nonexistent/x.data",
+       "write_data: cannot write '/proc/nonexistent/x.data': cannot create folder "
+       "'/proc/nonexistent': No such file or directory"},
       {k2d, "write_data x.data compressed", "write_data: expected nocoeff, got 'compressed'"},
       // pair_coeff
       {"", "pair_coeff * *", "pair_coeff: no pair style yet; use pair_style sph ... first"},
