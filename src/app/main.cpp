@@ -10,6 +10,7 @@
 #include "app/session.h"
 #include "app/version.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "shell/interactive.h"
 #include "shell/interpreter.h"
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   }
 
   const bool terminal = isatty(STDIN_FILENO) != 0;
+  if (options.inputFile || !terminal) installScriptInterruptHandlers();
   int status = 0;
   try {
     if (options.inputFile) {
@@ -66,7 +68,7 @@ int main(int argc, char** argv) {
     }
   } catch (const LocatedError& e) {
     session.log().error(e.what());
-    status = 1;
+    status = interruptSignal != 0 ? 128 + interruptSignal : 1;
   } catch (const QuitRequest& quit) {
     status = quit.status;
   }

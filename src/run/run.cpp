@@ -166,9 +166,9 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
       log.clearProgress();
       neighbors_.finish(system_, true);  // between steps: the state is consistent
       throw RunError(
-          fmt::format("run: interrupted (Ctrl-C) after {} of {} steps; the state is "
+          fmt::format("run: interrupted ({}) after {} of {} steps; the state is "
                       "that of step {}",
-                      k, steps, system_.step));
+                      interruptName(), k, steps, system_.step));
     }
     const std::int64_t stepBefore = system_.step;
     const double timeBefore = system_.time, dtBefore = system_.dt;

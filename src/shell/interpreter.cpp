@@ -8,6 +8,7 @@
 
 #include "app/session.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "shell/args.h"
 #include "shell/text_check.h"
 #include "shell/words.h"
@@ -125,6 +126,13 @@ void Interpreter::runTop() {
         source.wantedLabel.reset();
       }
       continue;
+    }
+    // A signal while a script runs (installScriptInterruptHandlers) stops it here, between
+    // commands; the run loop sees it between steps.
+    if (interruptRequested && !session_.interactive) {
+      throw LocatedError(
+          formatError(fmt::format("interrupted ({}) before this line", interruptName()), location(),
+                      "", -1, 0));
     }
     process(logical->text, location());
   }
