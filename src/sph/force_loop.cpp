@@ -201,10 +201,17 @@ class PairTerms {
     sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
   }
 
-  // Over sorted runs: unit-stride loads, each run in whole vectors of kLanes with the lanes
-  // past its end masked (the arrays carry enough padding entries at the end), so there is no
-  // scalar remainder loop. Measured 3 % faster than one loop over three runs at a time.
+  // Over sorted runs: unit-stride loads. With AVX-512 each run is rounded up to whole vectors
+  // of kLanes with the lanes past its end masked (the arrays carry padding entries at the
+  // end), so there is no scalar remainder loop (masked lanes are nearly free there). Without
+  // AVX-512, where vectors hold 2 or 4 doubles and a select computes both sides, rounding up
+  // to 8 wastes lanes: each run ends at its last candidate and the compiler adds the
+  // remainder (on AMD Zen 1, 1.14 times faster per step with ghosts).
+#if defined(__AVX512F__)
   static constexpr std::int64_t kLanes = 8;
+#else
+  static constexpr std::int64_t kLanes = 1;
+#endif
   [[gnu::always_inline]] void sumRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
                                       Sums& sums) const {
     const Centre ca = centre(a);
@@ -214,7 +221,7 @@ class PairTerms {
       double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
 #pragma omp simd reduction(+ : f0, f1, f2, drho, de)
       for (std::int64_t k = 0; k < count; ++k) {
-        const Sums p = pair(ca, start + k, k < length);
+        const Sums p = pair(ca, start + k, kLanes == 1 || k < length);
         f0 += p.f0, f1 += p.f1, f2 += p.f2, drho += p.drho, de += p.de;
       }
       sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
