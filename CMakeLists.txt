@@ -43,6 +43,15 @@ set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
                             "${SPH_PAIR_LOOP_OPTIONS}")
 add_compile_options(-fno-math-errno)
 
+# SPH_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer for every target (the
+# test suite's second build in scripts/test); any report ends the process with an error.
+option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The engine and shell as a library: everything under src/ but main.cpp.
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
