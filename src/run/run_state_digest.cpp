@@ -1,32 +1,19 @@
 #include "run/run_state_digest.h"
 
-#include <bit>
-#include <string_view>
-
 #include "particles/state_digest.h"
 
 namespace sph {
 
-namespace {
-struct Mixer {
-  std::uint64_t h;
-  void add(std::uint64_t w) { h = (h ^ w) * 0x100000001b3ull, h ^= h >> 29; }
-  void add(double d) { add(std::bit_cast<std::uint64_t>(d)); }
-  void add(std::string_view s) {
-    add(static_cast<std::uint64_t>(s.size()));
-    for (char c : s) add(static_cast<std::uint64_t>(static_cast<unsigned char>(c)));
-  }
-};
-}  // namespace
-
 std::uint64_t runStateDigest(const System& system) {
-  Mixer m{particleStateDigest(system.particles)};
+  DigestMixer m;
+  m.add(particleStateDigest(system.particles));
   for (int d = 0; d < 3; ++d) m.add(system.box.lo[d]), m.add(system.box.hi[d]);
   m.add(static_cast<std::uint64_t>(system.step));
   m.add(system.dt);
   if (system.pair) {
     const PairSphParams& p = *system.pair;
     m.add(static_cast<std::uint64_t>(p.kernel)), m.add(p.h);
+    m.add(static_cast<std::uint64_t>(p.artVisc.has_value()));
     if (p.artVisc) {
       m.add(p.artVisc->alpha), m.add(p.artVisc->beta), m.add(p.artVisc->soundSpeed);
       m.add(p.artVisc->eta2);
@@ -40,7 +27,7 @@ std::uint64_t runStateDigest(const System& system) {
   for (const auto& fix : system.fixes) {
     m.add(fix->id()), m.add(fix->group()), m.add(fix->style()), m.add(fix->describe());
   }
-  return m.h == 0 ? 1 : m.h;
+  return m.value();
 }
 
 }  // namespace sph
