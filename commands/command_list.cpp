@@ -31,6 +31,9 @@ const Registry& commandRegistry() {
              commands::neighborEntry,
              commands::neighModifyEntry,
              commands::runEntry,
+             commands::writeRestartEntry,
+             commands::readRestartEntry,
+             commands::restartEntry,
              // scene set-up
              commands::unitsEntry,
              commands::dimensionEntry,

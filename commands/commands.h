@@ -32,6 +32,9 @@ Entry timestepEntry();
 Entry neighborEntry();
 Entry neighModifyEntry();
 Entry runEntry();
+Entry writeRestartEntry();
+Entry readRestartEntry();
+Entry restartEntry();
 
 Entry pairSphEntry();
 

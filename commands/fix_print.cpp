@@ -29,10 +29,9 @@ void run(Session& session, const Args& args) {
     }
   }
   const FixTarget t = fixTarget(session, args);
+  auto substitute = [&session](const std::string& text) { return session.substitute(text); };
   installFix(session, std::make_unique<FixPrint>(t.id, t.group, t.groupBit, std::move(params),
-                                                 [&session](const std::string& text) {
-                                                   return session.substitute(text);
-                                                 }));
+                                                 substitute, session.restoring()));
 }
 }  // namespace
 

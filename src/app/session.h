@@ -42,6 +42,11 @@ class Session {
   // `clear`: back to the empty engine state; variables, log and settings stay.
   void clear();
 
+  // read_restart is replaying a file's commands: files that outputs started before are
+  // continued, not started again, and nothing is recorded in the journal.
+  bool restoring() const { return restoring_; }
+  void setRestoring(bool on) { restoring_ = on; }
+
   bool safeMode = false;     // -safe: `shell` is refused
   bool interactive = false;  // reading from the terminal
 
@@ -50,6 +55,7 @@ class Session {
   Log log_;
   Variables variables_;
   System system_;
+  bool restoring_ = false;
   std::unique_ptr<ExpressionHost> host_;
   std::unique_ptr<Interpreter> interpreter_;
 };

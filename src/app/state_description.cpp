@@ -61,6 +61,9 @@ void describeSystem(const System& s, std::string& out) {
   const NeighborSettings& n = s.neighbor;
   out += fmt::format("neighbor {} every {} delay {} check {}\n", n.skin.value_or(-1), n.every,
                      n.delay, n.check);
+  out += fmt::format("restart every {} [{}] next {}\n", s.restart.every,
+                     fmt::join(s.restart.files, " "), s.restart.next);
+  out += fmt::format("journal {}\n", s.journal.entries().size());
   out += fmt::format("step {} time {} dt {} lost {}\n", s.step, s.time, s.dt, s.lostParticles);
   const Particles& P = s.particles;
   out += fmt::format("particles {} ghosts {}\n", P.owned(), P.ghosts());

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config_journal.h"
 #include "domain/box.h"
 #include "domain/lattice.h"
 #include "domain/region.h"
@@ -17,6 +18,7 @@
 #include "output/thermo_settings.h"
 #include "particles/groups.h"
 #include "particles/particles.h"
+#include "run/restart_settings.h"
 #include "sph/pair_sph_params.h"
 
 namespace sph {
@@ -47,6 +49,8 @@ struct System {
   NeighborSettings neighbor;
   NeighborBuildRecord lastBuild;  // how the last run left its neighbour structures
   ThermoSettings thermo;
+  RestartSettings restart;  // restart N FILE...
+  ConfigJournal journal;    // the configuration commands, for restart files
 
   std::int64_t step = 0;
   double time = 0.0;

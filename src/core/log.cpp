@@ -42,15 +42,17 @@ void Log::message(std::string_view text) {
 }
 
 void Log::toScreen(std::string_view text) {
+  if (muted_) return;
   clearProgress();
   if (screen_) writeLine(out_, text);
 }
 
 void Log::toLogFile(std::string_view text) {
-  if (logFile_) writeLine(logFile_, text);
+  if (logFile_ && !muted_) writeLine(logFile_, text);
 }
 
 void Log::warning(std::string_view text) {
+  if (muted_) return;
   clearProgress();
   std::string line = "WARNING: ";
   line += text;
@@ -63,7 +65,7 @@ void Log::error(std::string_view text) {
   clearProgress();
   std::fflush(out_);
   writeLine(err_, text);
-  toLogFile(text);
+  if (logFile_) writeLine(logFile_, text);
 }
 
 bool Log::progressShown() const {

@@ -19,6 +19,9 @@ class Log {
   // Where screen output and warnings/errors go (stdout and stderr unless tests redirect).
   void setStreams(std::FILE* out, std::FILE* err) { out_ = out, err_ = err; }
   bool screen() const { return screen_; }
+  // While muted, messages and warnings are dropped (read_restart replaying the commands that
+  // printed them once already); errors still go out.
+  void setMuted(bool on) { muted_ = on; }
 
   // Opens (or appends to) the log file; closes the previous one. Throws InputError.
   void openLogFile(const std::string& path, bool append);
@@ -39,6 +42,7 @@ class Log {
 
  private:
   bool screen_ = true;
+  bool muted_ = false;
   std::FILE* out_ = stdout;
   std::FILE* err_ = stderr;
   std::FILE* logFile_ = nullptr;

@@ -6,6 +6,8 @@ namespace sph {
 
 struct RunContext;
 struct PhysicsConfig;
+class BinaryWriter;
+class BinaryReader;
 
 // A fix: something done to a group of particles at fixed points of every step, in the order
 // of LAMMPS's Verlet loop:
@@ -35,6 +37,11 @@ class Fix {
   virtual void postForce(RunContext&) {}
   virtual void finalIntegrate(RunContext&) {}
   virtual void endOfStep(RunContext&) {}
+
+  // Internal state beyond the parameters (which restart files replay as the fix command),
+  // for write_restart and read_restart. Throws BinaryFormatError on a damaged state.
+  virtual void writeState(BinaryWriter&) const {}
+  virtual void readState(BinaryReader&) {}
 
  private:
   std::string id_, group_;

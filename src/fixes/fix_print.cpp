@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "io/binary_stream.h"
 #include "io/parent_folders.h"
 #include "run/run_context.h"
 
@@ -26,13 +27,21 @@ void openFile(const std::string& file, bool append, const std::string& firstLine
 }  // namespace
 
 FixPrint::FixPrint(std::string id, std::string group, std::uint32_t groupBit, FixPrintParams params,
-                   Substitute substitute)
+                   Substitute substitute, bool continueFile)
     : Fix(std::move(id), std::move(group), groupBit),
       params_(std::move(params)),
       substitute_(std::move(substitute)) {
   if (params_.file.empty()) return;
   if (params_.title.empty()) params_.title = "# Fix print output for fix " + this->id();
-  openFile(params_.file, params_.append, params_.append ? "" : params_.title, "fix print");
+  const bool append = params_.append || continueFile;
+  openFile(params_.file, append, append ? "" : params_.title, "fix print");
+}
+
+void FixPrint::writeState(BinaryWriter& out) const {
+  out.i64(lastPrinted_);
+}
+void FixPrint::readState(BinaryReader& in) {
+  lastPrinted_ = in.i64();
 }
 
 std::string FixPrint::describe() const {

@@ -24,13 +24,17 @@ struct FixPrintParams {
 class FixPrint : public Fix {
  public:
   using Substitute = std::function<std::string(const std::string&)>;
-  // Throws InputError when the file cannot be written.
+  // Throws InputError when the file cannot be written. continueFile: the fix is being
+  // restored from a restart file, so its file holds what the first part of the run printed
+  // and is appended to, not started again.
   FixPrint(std::string id, std::string group, std::uint32_t groupBit, FixPrintParams params,
-           Substitute substitute);
+           Substitute substitute, bool continueFile = false);
   std::string style() const override { return "print"; }
   std::string describe() const override;
   void setup(RunContext& context) override { print(context); }
   void endOfStep(RunContext& context) override { print(context); }
+  void writeState(BinaryWriter& out) const override;
+  void readState(BinaryReader& in) override;
 
  private:
   void print(RunContext& context);

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "fixes/timestep_limit.h"
+#include "io/binary_stream.h"
 #include "run/run_context.h"
 
 namespace sph {
@@ -55,6 +56,13 @@ void FixCheckTimestepSph::check(RunContext& context) {
                     s.step, s.dt, 100.0 * s.dt / stable, stable, cause, id(), 100.0 * fraction_));
     warned_ = true;
   }
+}
+
+void FixCheckTimestepSph::writeState(BinaryWriter& out) const {
+  out.boolean(warned_);
+}
+void FixCheckTimestepSph::readState(BinaryReader& in) {
+  warned_ = in.boolean();
 }
 
 }  // namespace sph

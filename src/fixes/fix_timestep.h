@@ -34,6 +34,8 @@ class FixCheckTimestepSph : public Fix {
   std::string describe() const override;
   void setup(RunContext& context) override { check(context); }
   void endOfStep(RunContext& context) override;
+  void writeState(BinaryWriter& out) const override;
+  void readState(BinaryReader& in) override;
 
  private:
   void check(RunContext& context);

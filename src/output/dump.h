@@ -5,6 +5,8 @@
 namespace sph {
 
 struct System;
+class BinaryWriter;
+class BinaryReader;
 
 // A dump: particle snapshots written every `every` steps (and by write_dump once).
 class Dump {
@@ -23,6 +25,11 @@ class Dump {
   virtual std::string describe() const = 0;
   // Writes the snapshot of the current step. Throws RunError when the file cannot be written.
   virtual void write(const System& system) = 0;
+
+  // What the dump has written so far beyond lastWrittenStep (the files of its collection,
+  // whether its file was started), for restart files. Throws BinaryFormatError.
+  virtual void writeState(BinaryWriter&) const {}
+  virtual void readState(BinaryReader&) {}
 
   // The step last written, so consecutive runs do not write the same step twice.
   std::int64_t lastWrittenStep = -1;

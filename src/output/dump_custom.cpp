@@ -10,6 +10,7 @@
 #include "app/system.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/binary_stream.h"
 #include "output/vtu_writer.h"
 
 namespace sph {
@@ -96,6 +97,13 @@ void DumpCustom::write(const System& system) {
   } catch (const RunError& e) {
     throw RunError(fmt::format("{}: {}", label_, e.what()));
   }
+}
+
+void DumpCustom::writeState(BinaryWriter& out) const {
+  out.boolean(written_);
+}
+void DumpCustom::readState(BinaryReader& in) {
+  written_ = in.boolean();
 }
 
 }  // namespace sph

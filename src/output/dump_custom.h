@@ -34,6 +34,8 @@ class DumpCustom : public Dump {
   // this dump truncates it, as LAMMPS does when the dump is defined). Missing parent folders
   // are created. Throws RunError "dump ID: cannot write ...".
   void write(const System& system) override;
+  void writeState(BinaryWriter& out) const override;
+  void readState(BinaryReader& in) override;
 
   const DumpCustomParams& params() const { return params_; }
   bool usesCompute(const std::string& computeId) const;

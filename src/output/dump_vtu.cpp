@@ -4,6 +4,7 @@
 
 #include "app/system.h"
 #include "core/error.h"
+#include "io/binary_stream.h"
 
 namespace sph {
 
@@ -80,6 +81,25 @@ void DumpVtu::write(const System& system) {
   } catch (const RunError& e) {
     throw RunError(fmt::format("{}: {}", label_, e.what()));
   }
+}
+
+void DumpVtu::writeState(BinaryWriter& out) const {
+  out.boolean(collection_.has_value());
+  if (!collection_) return;
+  out.u64(collection_->items().size());
+  for (const VtuCollection::Item& item : collection_->items())
+    out.str(item.name), out.f64(item.time);
+}
+
+void DumpVtu::readState(BinaryReader& in) {
+  if (in.boolean() != collection_.has_value()) {
+    throw BinaryFormatError(
+        fmt::format("the state of dump {} does not match its definition (its collection)", id()));
+  }
+  if (!collection_) return;
+  std::vector<VtuCollection::Item> items(in.count(16));
+  for (VtuCollection::Item& item : items) item.name = in.str(), item.time = in.f64();
+  collection_->restoreItems(std::move(items));
 }
 
 }  // namespace sph

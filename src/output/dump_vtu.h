@@ -31,6 +31,8 @@ class DumpVtu : public Dump {
   std::string describe() const override;
   // Writes FILE with '*' = system.step. Throws RunError "dump ID: cannot write ...".
   void write(const System& system) override;
+  void writeState(BinaryWriter& out) const override;
+  void readState(BinaryReader& in) override;
 
   // The arrays written: the defaults, then the requested fields not among them.
   const std::vector<OutputField>& fields() const { return fields_; }

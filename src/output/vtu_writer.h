@@ -59,6 +59,8 @@ class VtuCollection {
   std::string pvdPath() const { return base_ + ".pvd"; }
   std::string seriesPath() const { return base_ + ".vtu.series"; }
   const std::vector<Item>& items() const { return items_; }
+  // Takes over the files listed by an earlier writer (read_restart) without writing.
+  void restoreItems(std::vector<Item> items) { items_ = std::move(items); }
 
  private:
   void writeFiles() const;

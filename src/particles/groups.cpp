@@ -27,6 +27,18 @@ void Groups::remove(const std::string& name) {
   }
 }
 
+std::optional<Groups> Groups::fromSlots(std::vector<std::string> slots) {
+  if (slots.empty() || slots.size() > 32 || slots[0] != "all") return std::nullopt;
+  for (size_t i = 1; i < slots.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (!slots[i].empty() && slots[i] == slots[j]) return std::nullopt;
+    }
+  }
+  Groups groups;
+  groups.names_ = std::move(slots);
+  return groups;
+}
+
 std::vector<std::string> Groups::names() const {
   std::vector<std::string> out;
   for (const auto& n : names_) {

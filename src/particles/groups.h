@@ -16,6 +16,10 @@ class Groups {
   std::optional<std::uint32_t> define(const std::string& name);
   void remove(const std::string& name);
   std::vector<std::string> names() const;
+  // The names by bit number ("" for a free slot), and back (restart files): nullopt unless
+  // slot 0 is "all", there are at most 32 and no name repeats.
+  const std::vector<std::string>& slots() const { return names_; }
+  static std::optional<Groups> fromSlots(std::vector<std::string> slots);
 
  private:
   std::vector<std::string> names_;  // index = bit number; "" = free slot

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace sph {
 
@@ -22,17 +23,23 @@ void compact(std::vector<T>& field, const std::vector<bool>& remove) {
   }
   field.resize(k);
 }
-
-// Calls f(field) for every per-particle array, so no field is forgotten.
-template <typename F>
-void forEachField(Particles& P, F&& f) {
-  f(P.id), f(P.type), f(P.groupMask), f(P.x), f(P.v), f(P.mass), f(P.rho), f(P.e), f(P.f), f(P.p),
-      f(P.drho), f(P.de), f(P.soundSpeed), f(P.vHalf), f(P.rhoHalf), f(P.eHalf);
-}
 }  // namespace
 
+void Particles::resizeOwned(size_t n) {
+  clear();
+  forEachField([n](auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    if constexpr (std::is_same_v<T, Vec3>) {
+      field.assign(n, Vec3::Zero());  // Eigen leaves T{} uninitialised
+    } else {
+      field.assign(n, T{});
+    }
+  });
+  owned_ = n;
+}
+
 void Particles::resizeAll(size_t n) {
-  forEachField(*this, [n](auto& field) { field.resize(n); });
+  forEachField([n](auto& field) { field.resize(n); });
 }
 
 size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position, double newMass,
@@ -53,14 +60,14 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
 
 void Particles::removeOwned(const std::vector<bool>& remove) {
   clearGhosts();
-  forEachField(*this, [&](auto& field) { compact(field, remove); });
+  forEachField([&](auto& field) { compact(field, remove); });
   owned_ = id.size();
 }
 
 void Particles::permuteOwned(const std::vector<std::uint32_t>& order) {
   if (order.size() != owned_) throw std::logic_error("Particles::permuteOwned: wrong size");
   clearGhosts();
-  forEachField(*this, [&](auto& field) { permute(field, order); });
+  forEachField([&](auto& field) { permute(field, order); });
 }
 
 void Particles::clearGhosts() {
@@ -74,7 +81,7 @@ void Particles::addGhost(std::uint32_t source, const Vec3& shift) {
   resizeAll(g + 1);
   ghostSource.push_back(source);
   ghostShift.push_back(shift);
-  forEachField(*this, [&](auto& field) { field[g] = field[source]; });
+  forEachField([&](auto& field) { field[g] = field[source]; });
   x[g] += shift;
 }
 

@@ -50,6 +50,21 @@ class Particles {
   // The largest id in use (0 when empty).
   std::int64_t maxId() const;
   void clear();
+  // Makes the store n owned particles and no ghosts, every field resized (new entries
+  // zero): for readers (restart files) that then fill every field.
+  void resizeOwned(size_t n);
+
+  // Calls f(field) for every per-particle array, owned and ghosts, ghost bookkeeping
+  // excepted, so that no field is forgotten (reordering, ghost copies, restart files).
+  template <typename F>
+  void forEachField(F&& f) {
+    f(id), f(type), f(groupMask), f(x), f(v), f(mass), f(rho), f(e), f(this->f), f(p), f(drho),
+        f(de), f(soundSpeed), f(vHalf), f(rhoHalf), f(eHalf);
+  }
+  template <typename F>
+  void forEachField(F&& f) const {
+    const_cast<Particles&>(*this).forEachField([&f](const auto& field) { f(field); });
+  }
 
  private:
   void resizeAll(size_t n);

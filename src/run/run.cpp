@@ -5,10 +5,12 @@
 
 #include <chrono>
 
+#include "app/restart_file.h"
 #include "app/session.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "output/thermo.h"
+#include "output/vtu_writer.h"
 #include "run/neighbor_manager.h"
 #include "run/run_checks.h"
 #include "run/run_context.h"
@@ -42,6 +44,7 @@ class Runner {
   void step(RunContext& context);
   void output(bool force);
   void writeDumps();
+  void writeRestartIfDue();
   void showProgress(std::int64_t done, std::int64_t total);
 
   Session& session_;
@@ -109,6 +112,23 @@ void Runner::writeDumps() {
     if (system_.step % dump->every() != 0 || dump->lastWrittenStep == system_.step) continue;
     dump->write(system_);
     dump->lastWrittenStep = system_.step;
+  }
+}
+
+// restart N FILE: after the step's output, so that a run read back from the file neither
+// repeats nor misses any of it.
+void Runner::writeRestartIfDue() {
+  RestartSettings& r = system_.restart;
+  if (r.every <= 0 || system_.step % r.every != 0) return;
+  neighbors_.finish(system_, true);  // the file's run continues from here
+  const bool alternate = r.files.size() == 2;
+  const std::string path = alternate ? r.files[r.next] : vtuStepFile(r.files[0], system_.step);
+  if (alternate) r.next = 1 - r.next;  // what the file records: the other one is next
+  try {
+    writeRestartFile(session_, path);
+  } catch (const RunError& e) {
+    if (alternate) r.next = 1 - r.next;
+    throw RunError(fmt::format("restart: at step {}: {}", system_.step, e.what()));
   }
 }
 
@@ -185,6 +205,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
         static_cast<double>(k + 1) /
         std::max(1e-12, std::chrono::duration<double>(Clock::now() - start_).count());
     output(lastChunk && k + 1 == steps);
+    writeRestartIfDue();
     showProgress(k + 1, steps);
   }
   log.clearProgress();

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "app/config_journal.h"
 #include "app/session.h"
 #include "core/error.h"
 #include "core/interrupt.h"
@@ -230,7 +231,11 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
                                    session_.registry().suggestion(EntryKind::Command, texts[0])),
                        0);
     }
+    const RestartRole role = restartRole(texts[0]);
+    const bool journaled = role == RestartRole::Replayed || role == RestartRole::Scene;
+    std::vector<std::string> recorded = journaled ? texts : std::vector<std::string>{};
     entry->run(session_, Args(std::move(texts)));
+    if (journaled && !session_.restoring()) session_.system().journal.record(recorded);
   } catch (const InputError& e) {
     long column = -1;
     size_t width = 1;

@@ -1,0 +1,451 @@
+#include "app/restart_file.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+#include "app/session.h"
+#include "app/version.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/binary_stream.h"
+#include "shell/args.h"
+
+namespace sph {
+
+namespace {
+constexpr std::string_view kMagic = "SPHRSTRT";
+constexpr size_t kHeaderBytes = 8 + 4 + 8 + 8;
+
+// ---- particles: every field, owned particles only, in memory order ----
+
+template <typename T>
+constexpr size_t encodedBytes() {
+  if constexpr (std::is_same_v<T, Vec3>) return 24;
+  return sizeof(T) <= 4 ? 4 : 8;
+}
+
+template <typename T>
+void writeValue(BinaryWriter& w, const T& v) {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    w.vec3(v);
+  } else if constexpr (std::is_same_v<T, double>) {
+    w.f64(v);
+  } else if constexpr (std::is_same_v<T, std::int64_t>) {
+    w.i64(v);
+  } else {
+    static_assert(sizeof(T) == 4);
+    w.u32(static_cast<std::uint32_t>(v));
+  }
+}
+
+template <typename T>
+void readValue(BinaryReader& r, T& v) {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    v = r.vec3();
+  } else if constexpr (std::is_same_v<T, double>) {
+    v = r.f64();
+  } else if constexpr (std::is_same_v<T, std::int64_t>) {
+    v = r.i64();
+  } else {
+    v = static_cast<T>(r.u32());
+  }
+}
+
+void writeParticles(BinaryWriter& w, const Particles& P) {
+  const size_t n = P.owned();
+  w.u64(n);
+  P.forEachField([&](const auto& field) {
+    for (size_t i = 0; i < n; ++i) writeValue(w, field[i]);
+  });
+}
+
+void readParticles(BinaryReader& r, Particles& P) {
+  size_t bytesPerParticle = 0;
+  P.forEachField([&](const auto& field) {
+    bytesPerParticle += encodedBytes<typename std::decay_t<decltype(field)>::value_type>();
+  });
+  P.resizeOwned(r.count(bytesPerParticle));
+  P.forEachField([&](auto& field) {
+    for (auto& value : field) readValue(r, value);
+  });
+}
+
+// ---- the parts of the payload ----
+
+// What read_restart loads where the journal's create_box or read_data stood.
+struct Scene {
+  Box box;
+  int ntypes = 0;
+  std::vector<double> typeMass;
+  Groups groups;
+  Particles particles;
+};
+
+struct ObjectState {
+  std::string id, style, state;
+  std::int64_t lastWrittenStep = -1;  // dumps
+};
+
+struct RestartImage {
+  std::string writtenBy;
+  std::vector<std::vector<std::string>> journal;
+  Scene scene;
+  std::int64_t step = 0;
+  double time = 0.0, dt = 0.0;
+  std::int64_t lostParticles = 0;
+  NeighborBuildRecord lastBuild;
+  std::uint64_t restartNext = 0;
+  std::vector<ObjectState> fixes, dumps;
+  std::vector<std::pair<std::string, Variable>> variables;
+};
+
+void writeScene(BinaryWriter& w, const System& s) {
+  w.boolean(s.box.defined);
+  w.vec3(s.box.lo), w.vec3(s.box.hi);
+  for (BoundaryKind b : s.box.boundary) w.u8(static_cast<std::uint8_t>(b));
+  w.i64(s.ntypes);
+  w.f64s(s.typeMass);
+  w.strings(s.groups.slots());
+  writeParticles(w, s.particles);
+}
+
+void readScene(BinaryReader& r, Scene& scene) {
+  scene.box.defined = r.boolean();
+  scene.box.lo = r.vec3(), scene.box.hi = r.vec3();
+  for (BoundaryKind& b : scene.box.boundary) {
+    const std::uint8_t k = r.u8();
+    if (k > static_cast<std::uint8_t>(BoundaryKind::Shrink)) {
+      throw BinaryFormatError(fmt::format("a boundary kind is {}", k));
+    }
+    b = static_cast<BoundaryKind>(k);
+  }
+  const std::int64_t ntypes = r.i64();
+  if (!scene.box.defined || ntypes < 1 || ntypes > 1000) {
+    throw BinaryFormatError(fmt::format("the scene has {} types", ntypes));
+  }
+  scene.ntypes = static_cast<int>(ntypes);
+  scene.typeMass = r.f64s();
+  if (scene.typeMass.size() != static_cast<size_t>(ntypes) + 1) {
+    throw BinaryFormatError("the type masses do not match the number of types");
+  }
+  auto groups = Groups::fromSlots(r.strings());
+  if (!groups) throw BinaryFormatError("the group names are not a valid set of groups");
+  scene.groups = *groups;
+  readParticles(r, scene.particles);
+  std::uint32_t defined = 0;
+  for (size_t g = 0; g < scene.groups.slots().size(); ++g) {
+    if (!scene.groups.slots()[g].empty()) defined |= 1u << g;
+  }
+  const Particles& P = scene.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.type[i] < 1 || P.type[i] > scene.ntypes || (P.groupMask[i] & ~defined) != 0 ||
+        (P.groupMask[i] & 1u) == 0) {
+      throw BinaryFormatError(fmt::format("particle {} (id {}) has type {} and group mask {:#x}", i,
+                                          P.id[i], P.type[i], P.groupMask[i]));
+    }
+  }
+}
+
+void writeVariables(BinaryWriter& w, const Variables& variables) {
+  w.u64(variables.all().size());
+  for (const auto& [name, v] : variables.all()) {
+    w.str(name);
+    w.u8(static_cast<std::uint8_t>(v.style));
+    w.strings(v.values);
+    w.u64(v.current);
+    w.i64(v.loopFirst), w.i64(v.loopLast);
+    w.boolean(v.pad);
+    w.str(v.definition);
+    w.str(v.expression ? v.expression->text() : "");
+  }
+}
+
+std::vector<std::pair<std::string, Variable>> readVariables(BinaryReader& r) {
+  std::vector<std::pair<std::string, Variable>> out(r.count(8));
+  for (auto& [name, v] : out) {
+    name = r.str();
+    const std::uint8_t style = r.u8();
+    if (!isVariableName(name) || style > static_cast<std::uint8_t>(VariableStyle::Atom)) {
+      throw BinaryFormatError(fmt::format("variable '{}' has style {}", name, style));
+    }
+    v.style = static_cast<VariableStyle>(style);
+    v.values = r.strings();
+    v.current = static_cast<size_t>(r.u64());
+    v.loopFirst = r.i64(), v.loopLast = r.i64();
+    v.pad = r.boolean();
+    v.definition = r.str();
+    const std::string expression = r.str();
+    const bool listed = v.style == VariableStyle::Index || v.style == VariableStyle::String;
+    if ((listed && v.current >= v.values.size()) ||
+        (v.style == VariableStyle::Loop &&
+         static_cast<std::int64_t>(v.current) > v.loopLast - v.loopFirst)) {
+      throw BinaryFormatError(fmt::format("variable '{}' is past its last value", name));
+    }
+    if (v.style == VariableStyle::Equal || v.style == VariableStyle::Atom) {
+      try {
+        v.expression = Expression::parse(expression);
+      } catch (const ExpressionError& e) {
+        throw BinaryFormatError(fmt::format("variable '{}': {}", name, e.what()));
+      }
+    }
+  }
+  return out;
+}
+
+template <typename Object>
+void writeStates(BinaryWriter& w, const std::vector<std::unique_ptr<Object>>& objects) {
+  w.u64(objects.size());
+  for (const auto& object : objects) {
+    w.str(object->id()), w.str(object->style());
+    BinaryWriter state;
+    object->writeState(state);
+    w.str(state.bytes());
+  }
+}
+
+std::vector<ObjectState> readStates(BinaryReader& r) {
+  std::vector<ObjectState> out(r.count(24));
+  for (ObjectState& o : out) o.id = r.str(), o.style = r.str(), o.state = r.str();
+  return out;
+}
+
+std::string encode(const Session& session) {
+  const System& s = session.system();
+  BinaryWriter w;
+  w.str(kVersion);
+  w.u64(s.journal.entries().size());
+  for (const auto& entry : s.journal.entries()) w.strings(entry);
+  writeScene(w, s);
+  w.i64(s.step), w.f64(s.time), w.f64(s.dt), w.i64(s.lostParticles);
+  w.vec3s(s.lastBuild.positions);
+  w.i64(s.lastBuild.step), w.f64(s.lastBuild.cutoff), w.u64(s.lastBuild.stateDigest);
+  w.u64(s.restart.next);
+  writeStates(w, s.fixes);
+  writeStates(w, s.dumps);
+  for (const auto& dump : s.dumps) w.i64(dump->lastWrittenStep);
+  writeVariables(w, session.variables());
+  return w.bytes();
+}
+
+RestartImage decode(std::string_view payload) {
+  BinaryReader r(payload);
+  RestartImage image;
+  image.writtenBy = r.str();
+  image.journal.resize(r.count(8));
+  for (auto& entry : image.journal) entry = r.strings();
+  readScene(r, image.scene);
+  image.step = r.i64(), image.time = r.f64(), image.dt = r.f64(), image.lostParticles = r.i64();
+  image.lastBuild.positions = r.vec3s();
+  image.lastBuild.step = r.i64(), image.lastBuild.cutoff = r.f64();
+  image.lastBuild.stateDigest = r.u64();
+  image.restartNext = r.u64();
+  image.fixes = readStates(r);
+  image.dumps = readStates(r);
+  for (ObjectState& dump : image.dumps) dump.lastWrittenStep = r.i64();
+  image.variables = readVariables(r);
+  if (!r.atEnd()) throw BinaryFormatError(fmt::format("{} bytes follow the state", r.left()));
+  if (image.step < 0 || !(image.dt > 0.0)) {
+    throw BinaryFormatError(fmt::format("step {} and time step {}", image.step, image.dt));
+  }
+  return image;
+}
+
+// The journal must hold registered configuration commands and exactly one scene command.
+void checkJournal(const RestartImage& image, const Registry& registry) {
+  size_t scenes = 0;
+  for (const auto& entry : image.journal) {
+    if (entry.empty() || !registry.find(EntryKind::Command, entry[0])) {
+      throw BinaryFormatError(fmt::format("its commands include '{}', which is not an sph command",
+                                          entry.empty() ? "" : entry[0]));
+    }
+    const RestartRole role = restartRole(entry[0]);
+    if (role != RestartRole::Replayed && role != RestartRole::Scene) {
+      throw BinaryFormatError(fmt::format("its commands include '{}'", entry[0]));
+    }
+    scenes += role == RestartRole::Scene;
+  }
+  if (scenes != 1) {
+    throw BinaryFormatError(fmt::format("its commands create the box {} times", scenes));
+  }
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+// Restores the fixes' or dumps' states into the objects the replay made, which must be the
+// same ones in the same order.
+template <typename Object>
+void restoreStates(const std::vector<ObjectState>& states,
+                   const std::vector<std::unique_ptr<Object>>& objects, const char* kind) {
+  if (states.size() != objects.size()) {
+    throw BinaryFormatError(fmt::format("it holds the state of {} {}s, its commands made {}",
+                                        states.size(), kind, objects.size()));
+  }
+  for (size_t k = 0; k < states.size(); ++k) {
+    const ObjectState& s = states[k];
+    if (s.id != objects[k]->id() || s.style != objects[k]->style()) {
+      throw BinaryFormatError(fmt::format("{} {} ({}) holds the state of {} {} ({})", kind,
+                                          objects[k]->id(), objects[k]->style(), kind, s.id,
+                                          s.style));
+    }
+    BinaryReader r(s.state);
+    objects[k]->readState(r);
+    if (!r.atEnd())
+      throw BinaryFormatError(fmt::format("the state of {} {} is too long", kind, s.id));
+  }
+}
+
+// Replays the journal into the (empty) system and restores the rest of the image.
+void apply(Session& session, RestartImage& image) {
+  System& s = session.system();
+  for (const auto& entry : image.journal) {
+    if (restartRole(entry[0]) == RestartRole::Scene) {
+      s.box = image.scene.box;
+      s.ntypes = image.scene.ntypes;
+      s.typeMass = image.scene.typeMass;
+      s.groups = image.scene.groups;
+      s.particles = std::move(image.scene.particles);
+      continue;
+    }
+    try {
+      session.registry().find(EntryKind::Command, entry[0])->run(session, Args(entry));
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("its command '{}' failed again: {}", joined(entry), e.what()));
+    }
+  }
+  s.step = image.step, s.time = image.time, s.dt = image.dt;
+  s.lostParticles = image.lostParticles;
+  s.lastBuild = std::move(image.lastBuild);
+  if (image.restartNext >= std::max<size_t>(s.restart.files.size(), 1)) {
+    throw BinaryFormatError("the next restart file is not one of the restart command's");
+  }
+  s.restart.next = static_cast<size_t>(image.restartNext);
+  restoreStates(image.fixes, s.fixes, "fix");
+  restoreStates(image.dumps, s.dumps, "dump");
+  for (size_t k = 0; k < s.dumps.size(); ++k) {
+    s.dumps[k]->lastWrittenStep = image.dumps[k].lastWrittenStep;
+  }
+  s.journal.assign(std::move(image.journal));
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(fmt::format("read_restart: cannot open '{}': {}", path, std::strerror(errno)),
+                     1);
+  }
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) {
+    throw InputError(fmt::format("read_restart: cannot read '{}': {}", path, std::strerror(errno)),
+                     1);
+  }
+  return bytes.str();
+}
+
+// The payload of a restart file, after its header and checksum are checked.
+std::string_view checkedPayload(const std::string& file, const std::string& path) {
+  auto refuse = [&](const std::string& why) {
+    return InputError(fmt::format("read_restart: '{}' {}", path, why), 1);
+  };
+  if (file.size() < kMagic.size() || std::string_view(file).substr(0, kMagic.size()) != kMagic) {
+    throw refuse(fmt::format("is not an sph restart file (expected it to start with {})", kMagic));
+  }
+  if (file.size() < kHeaderBytes) {
+    throw refuse(fmt::format("is truncated: {} bytes, shorter than the {}-byte header", file.size(),
+                             kHeaderBytes));
+  }
+  BinaryReader header(std::string_view(file).substr(kMagic.size(), kHeaderBytes - kMagic.size()));
+  const std::uint32_t version = header.u32();
+  const std::uint64_t size = header.u64(), checksum = header.u64();
+  if (version != kRestartFormatVersion) {
+    throw refuse(fmt::format("has restart format version {}; this sph ({}) reads version {}",
+                             version, kVersion, kRestartFormatVersion));
+  }
+  const size_t held = file.size() - kHeaderBytes;
+  if (held < size) {
+    throw refuse(fmt::format("is truncated: its header announces {} bytes of state, it holds {}",
+                             size, held));
+  }
+  if (held > size) {
+    throw refuse(fmt::format("is corrupt: {} {} the {} bytes of state its header announces",
+                             held - size, held - size == 1 ? "byte follows" : "bytes follow",
+                             size));
+  }
+  const std::string_view payload = std::string_view(file).substr(kHeaderBytes);
+  if (byteChecksum(payload) != checksum) {
+    throw refuse("is corrupt: its checksum does not match its contents");
+  }
+  return payload;
+}
+}  // namespace
+
+void writeRestartFile(const Session& session, const std::string& path) {
+  const std::string payload = encode(session);
+  BinaryWriter header;
+  header.u32(kRestartFormatVersion);
+  header.u64(payload.size());
+  header.u64(byteChecksum(payload));
+  std::string file(kMagic);
+  file += header.bytes();
+  file += payload;
+  writeFileAtomically(path, file);
+}
+
+RestartSummary readRestartFile(Session& session, const std::string& path) {
+  if (session.system().box.defined) {
+    throw InputError(
+        "read_restart: expected no box yet (read_restart starts the scene), got one; use clear "
+        "first",
+        0);
+  }
+  const std::string file = readWholeFile(path);
+  const std::string_view payload = checkedPayload(file, path);
+  RestartImage image;
+  try {
+    image = decode(payload);
+    checkJournal(image, session.registry());
+  } catch (const BinaryFormatError& e) {
+    throw InputError(fmt::format("read_restart: '{}' is corrupt: {}", path, e.what()), 1);
+  }
+  RestartSummary summary;
+  summary.writtenBy = image.writtenBy;
+  summary.particles = image.scene.particles.owned();
+  summary.step = image.step, summary.time = image.time;
+  summary.fixes = image.fixes.size(), summary.dumps = image.dumps.size();
+
+  // Replay into a fresh system; on failure the one before comes back untouched.
+  System before = std::move(session.system());
+  session.system() = System();
+  session.setRestoring(true);
+  session.log().setMuted(true);
+  try {
+    apply(session, image);
+  } catch (const std::exception& e) {
+    session.system() = std::move(before);
+    session.setRestoring(false);
+    session.log().setMuted(false);
+    throw InputError(fmt::format("read_restart: '{}' cannot be restored: {}", path, e.what()), 1);
+  }
+  session.setRestoring(false);
+  session.log().setMuted(false);
+  for (auto& [name, variable] : image.variables) {
+    if (session.variables().find(name)) {
+      summary.variablesKept.push_back(name);
+    } else {
+      session.variables().define(name, std::move(variable));
+      ++summary.variablesRestored;
+    }
+  }
+  return summary;
+}
+
+}  // namespace sph
