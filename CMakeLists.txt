@@ -18,8 +18,14 @@ find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 
-# -Wno-restrict: GCC 12 reports false positives in std::string concatenation (GCC PR 105329).
-add_compile_options(-Wall -Wextra -Wno-restrict)
+add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false positives in std::string concatenation (GCC PR 105329).
+  add_compile_options(-Wno-restrict)
+else()
+  # Clang (sanitizer and fuzzing builds) reports each `omp simd` loop it leaves scalar.
+  add_compile_options(-Wno-pass-failed)
+endif()
 # The pair loop is written for the vectoriser: let it use the whole instruction set of the
 # machine that builds it and a square root without errno. Turn SPH_NATIVE off to build a
 # binary for other machines.
@@ -39,18 +45,35 @@ if(SPH_NATIVE)
     list(APPEND SPH_PAIR_LOOP_OPTIONS -mprefer-vector-width=512)
   endif()
 endif()
-set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
-                            "${SPH_PAIR_LOOP_OPTIONS}")
 add_compile_options(-fno-math-errno)
+
+# SPH_FUZZ=ON (Clang only, implies SPH_SANITIZE): everything is also instrumented for
+# libFuzzer, and the target sph_fuzz runs the interpreter on its inputs (scripts/fuzz).
+option(SPH_FUZZ "Build the libFuzzer target sph_fuzz (Clang)" OFF)
+if(SPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPH_FUZZ needs Clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # SPH_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer for every target (the
 # test suite's second build in scripts/test); any report ends the process with an error.
 option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-if(SPH_SANITIZE)
+# The pair loop's hundreds of instantiations take over 20 minutes to compile instrumented on
+# two cores, so by default sanitizer builds leave that one file uninstrumented (the physics
+# tests check its results; the neighbour structures it indexes are built instrumented).
+option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" OFF)
+if(SPH_SANITIZE OR SPH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+  if(NOT SPH_SANITIZE_PAIR_LOOP)
+    list(APPEND SPH_PAIR_LOOP_OPTIONS -fno-sanitize=all)
+  endif()
 endif()
+set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
+                            "${SPH_PAIR_LOOP_OPTIONS}")
 
 # The engine and shell as a library: everything under src/ but main.cpp.
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
@@ -73,6 +96,7 @@ set_target_properties(sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 # Tests: one Catch2 binary; ctest sees every test case.
 enable_testing()
 file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+list(FILTER SPH_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/fuzz_target\\.cpp$")
 add_executable(sph_tests ${SPH_TEST_SOURCES})
 target_link_libraries(sph_tests PRIVATE sph_commands Catch2::Catch2)
 target_include_directories(sph_tests PRIVATE tests)
@@ -81,3 +105,11 @@ target_compile_definitions(sph_tests PRIVATE SPH_BINARY="$<TARGET_FILE:sph>"
 add_dependencies(sph_tests sph)
 include(Catch)
 catch_discover_tests(sph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SPH_FUZZ)
+  add_executable(sph_fuzz tests/fuzz/fuzz_target.cpp tests/fuzz/fuzz_one_input.cpp)
+  target_include_directories(sph_fuzz PRIVATE tests)
+  target_link_libraries(sph_fuzz PRIVATE sph_commands)
+  target_link_options(sph_fuzz PRIVATE -fsanitize=fuzzer)
+  set_target_properties(sph_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

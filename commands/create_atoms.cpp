@@ -12,7 +12,10 @@
 namespace sph::commands {
 
 namespace {
-constexpr double kMaxParticles = 1e9;
+// "1e9" for the default limit, else the number.
+std::string limitText(double limit) {
+  return limit >= 1e9 ? "1e9" : fmt::format("{}", static_cast<std::int64_t>(limit));
+}
 
 // The `units box|lattice` keyword after the style's words; returns whether lattice units.
 bool unitsKeyword(const Args& args, size_t first, size_t& unitsWord) {
@@ -43,10 +46,10 @@ void run(Session& session, const Args& args) {
   // Refuses a request that would run for ages (a tiny spacing in a big box).
   const auto checkSize = [&](const Region* region) {
     const double n = latticeCandidates(*s.lattice, region, s.box, s.dimension);
-    if (n > kMaxParticles) {
-      args.failWith(2, fmt::format("expected at most 1e9 lattice points to look at, got {:.3g} "
+    if (n > session.limits.maxParticles) {
+      args.failWith(2, fmt::format("expected at most {} lattice points to look at, got {:.3g} "
                                    "(is the lattice spacing right?)",
-                                   n));
+                                   limitText(session.limits.maxParticles), n));
     }
   };
   size_t unitsWord = 0;
@@ -81,10 +84,10 @@ void run(Session& session, const Args& args) {
       break;
     }
     case 3: {  // random N SEED REGION|NULL
-      const std::int64_t n = args.positiveInteger(3, "N, the number of particles (1 to 1e9)");
-      if (static_cast<double>(n) > kMaxParticles) {
-        args.fail(3, "N, the number of particles (1 to 1e9)");
-      }
+      const std::string what = fmt::format("N, the number of particles (1 to {})",
+                                           limitText(session.limits.maxParticles));
+      const std::int64_t n = args.positiveInteger(3, what);
+      if (static_cast<double>(n) > session.limits.maxParticles) args.fail(3, what);
       const std::int64_t seed = args.positiveInteger(4, "SEED, a positive integer");
       RegionPtr region;
       if (args.word(5, "a region ID or NULL") != "NULL") region = findRegion(session, args, 5);
@@ -100,6 +103,11 @@ void run(Session& session, const Args& args) {
     }
   }
   Particles& P = s.particles;
+  const double total = static_cast<double>(P.owned() + points.size());
+  if (total > session.limits.maxParticles) {
+    args.failWith(0, fmt::format("expected at most {} particles in all, got {} more for {:.0f}",
+                                 limitText(session.limits.maxParticles), points.size(), total));
+  }
   P.clearGhosts();
   std::int64_t id = P.maxId();
   const double mass = s.typeMass[static_cast<size_t>(type)];

@@ -9,6 +9,7 @@
 #include "commands/commands.h"
 #include "core/error.h"
 #include "io/parent_folders.h"
+#include "io/path_policy.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -45,6 +46,9 @@ void run(Session& session, const Args& args) {
   params.text = session.substitute(raw);
 
   if (!params.file.empty()) {
+    if (const auto why = pathRefusal(params.file)) {
+      throw InputError(fmt::format("print: cannot write '{}': {}", params.file, *why));
+    }
     // Missing parent folders are created, as dumps do.
     if (const auto e = createParentFolders(params.file)) {
       throw InputError(fmt::format("print: cannot create folder '{}' for '{}': {}", e->folder,

@@ -36,6 +36,10 @@ void run(Session& session, const Args& args) {
   } catch (const DataFileError& e) {
     args.failWith(1, e.what());
   }
+  if (static_cast<double>(data.particles.owned()) > session.limits.maxParticles) {
+    args.failWith(1, fmt::format("{}: expected at most {:.0f} particles, got {}", args[1],
+                                 session.limits.maxParticles, data.particles.owned()));
+  }
   Box box;
   box.boundary = s.box.boundary;
   box.lo = data.lo;

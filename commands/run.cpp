@@ -23,6 +23,10 @@ void run(Session& session, const Args& args) {
     params.steps -= now;
     ++i;
   }
+  if (session.limits.maxRunSteps >= 0 && params.steps > session.limits.maxRunSteps) {
+    args.fail(1,
+              fmt::format("at most {} steps (this session's limit)", session.limits.maxRunSteps));
+  }
   if (i < args.size()) {
     args.choice(i, {"every"}, "upto or every");
     params.every = args.positiveInteger(i + 1, "M after every, a positive number of steps");

@@ -88,7 +88,8 @@ std::string usageText(const Registry& registry) {
       "  -log FILE|none, -l         log file (default: log.sph)\n"
       "  -screen none, -sc none     no output on the screen (errors still go to stderr)\n"
       "  -interactive               stay at the prompt after -in FILE\n"
-      "  -safe                      refuse the shell command\n"
+      "  -safe                      refuse the shell command and files outside the working\n"
+      "                             folder (absolute paths, ..)\n"
       "  -h, --help                 this text;  --version  the version\n"
       "\n"
       "`help NAME` inside sph explains any command or style below.\n";

@@ -11,6 +11,7 @@
 #include "app/version.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "io/path_policy.h"
 #include "shell/interactive.h"
 #include "shell/interpreter.h"
 
@@ -49,6 +50,8 @@ int main(int argc, char** argv) {
     session.log().error(std::string("ERROR: ") + e.what());
     return 1;
   }
+  // The command line's own files (-in, -log) are the invoker's choice; the script's are not.
+  setFilesConfined(options.safe);
 
   const bool terminal = isatty(STDIN_FILENO) != 0;
   if (options.inputFile || !terminal) installScriptInterruptHandlers();

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/binary_stream.h"
+#include "io/path_policy.h"
 #include "shell/args.h"
 
 namespace sph {
@@ -337,6 +338,9 @@ void apply(Session& session, RestartImage& image) {
 }
 
 std::string readWholeFile(const std::string& path) {
+  if (const auto why = pathRefusal(path)) {
+    throw InputError(fmt::format("read_restart: cannot read '{}': {}", path, *why), 1);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(fmt::format("read_restart: cannot open '{}': {}", path, std::strerror(errno)),
@@ -415,6 +419,12 @@ RestartSummary readRestartFile(Session& session, const std::string& path) {
     checkJournal(image, session.registry());
   } catch (const BinaryFormatError& e) {
     throw InputError(fmt::format("read_restart: '{}' is corrupt: {}", path, e.what()), 1);
+  }
+  if (static_cast<double>(image.scene.particles.owned()) > session.limits.maxParticles) {
+    throw InputError(fmt::format("read_restart: '{}' holds {} particles, more than this session's "
+                                 "limit of {:.0f}",
+                                 path, image.scene.particles.owned(), session.limits.maxParticles),
+                     1);
   }
   RestartSummary summary;
   summary.writtenBy = image.writtenBy;

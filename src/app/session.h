@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -12,6 +13,15 @@
 namespace sph {
 
 class Interpreter;
+
+// Bounds on what one session may do. Users get the defaults (create_atoms refuses more than
+// 1e9 particles or lattice points, nothing else is bounded); the fuzzing harness sets small
+// ones so that every input ends quickly.
+struct SessionLimits {
+  double maxParticles = 1e9;      // particles in the scene; lattice points create_atoms scans
+  std::int64_t maxRunSteps = -1;  // steps of one run command (-1: no bound)
+  std::int64_t maxLines = -1;     // input lines executed (-1: no bound)
+};
 
 // Everything one run of sph owns: the registry it dispatches through, the log, the variables,
 // the engine state and the interpreter reading the input. Commands receive it.
@@ -47,6 +57,7 @@ class Session {
   bool restoring() const { return restoring_; }
   void setRestoring(bool on) { restoring_ = on; }
 
+  SessionLimits limits;
   bool safeMode = false;     // -safe: `shell` is refused
   bool interactive = false;  // reading from the terminal
 

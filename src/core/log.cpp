@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "io/path_policy.h"
 
 namespace sph {
 
@@ -21,6 +22,9 @@ Log::~Log() {
 }
 
 void Log::openLogFile(const std::string& path, bool append) {
+  if (const auto why = pathRefusal(path)) {
+    throw InputError("log: cannot write '" + path + "': " + *why, 1);
+  }
   std::FILE* f = std::fopen(path.c_str(), append ? "a" : "w");
   if (!f) {
     throw InputError("log: cannot open '" + path + "' for writing: " + std::strerror(errno), 1);

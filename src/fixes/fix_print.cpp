@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "io/binary_stream.h"
 #include "io/parent_folders.h"
+#include "io/path_policy.h"
 #include "run/run_context.h"
 
 namespace sph {
@@ -16,6 +17,9 @@ namespace sph {
 namespace {
 void openFile(const std::string& file, bool append, const std::string& firstLine,
               const std::string& who) {
+  if (const auto why = pathRefusal(file)) {
+    throw InputError(fmt::format("{}: cannot write '{}': {}", who, file, *why));
+  }
   if (const auto e = createParentFolders(file)) {
     throw InputError(fmt::format("{}: cannot write '{}': {}", who, file, e->reason));
   }

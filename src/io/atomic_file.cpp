@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/parent_folders.h"
+#include "io/path_policy.h"
 
 namespace sph {
 
@@ -19,6 +20,7 @@ namespace {
 }
 
 void makeFolders(const std::string& path) {
+  if (const auto why = pathRefusal(path)) fail(path, *why);
   if (const auto e = createParentFolders(path)) {
     fail(path, fmt::format("cannot create folder '{}': {}", e->folder, e->reason));
   }

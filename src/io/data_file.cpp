@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/parse_number.h"
 #include "io/atomic_file.h"
+#include "io/path_policy.h"
 
 namespace sph {
 
@@ -286,6 +287,9 @@ std::vector<double> sectionMasses(int ntypes, const std::vector<double>& typeMas
 }  // namespace
 
 DataFileContents readDataFile(const std::string& path) {
+  if (const auto why = pathRefusal(path)) {
+    throw DataFileError(fmt::format("cannot read '{}': {}", path, *why));
+  }
   std::ifstream in(path);
   if (!in) throw DataFileError(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
   std::string title, text;

@@ -10,6 +10,7 @@
 #include "app/session.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "io/path_policy.h"
 #include "shell/args.h"
 #include "shell/text_check.h"
 #include "shell/words.h"
@@ -63,6 +64,9 @@ Interpreter::~Interpreter() = default;
 
 std::unique_ptr<Interpreter::Source> Interpreter::openFile(const std::string& path,
                                                            const std::string& command) {
+  if (const auto why = pathRefusal(path); why && command != "-in") {
+    throw InputError(fmt::format("{}: cannot read '{}': {}", command, path, *why), 1);
+  }
   auto file = std::make_unique<std::ifstream>(path);
   if (!*file) {
     throw InputError(
@@ -208,6 +212,12 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
         formatError(fmt::format("input: expected text (UTF-8), got the byte 0x{:02x} at column {}",
                                 static_cast<unsigned char>(raw[*at]), *at + 1),
                     where, "", -1, 0));
+  }
+  if (session_.limits.maxLines >= 0 && ++linesExecuted_ > session_.limits.maxLines) {
+    throw LocatedError(formatError(fmt::format("input: more than {} lines executed (this "
+                                               "session's limit)",
+                                               session_.limits.maxLines),
+                                   where, "", -1, 0));
   }
   echoLine(raw);
   const std::string uncommented = stripComment(raw);

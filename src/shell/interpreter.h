@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <fstream>
 #include <iosfwd>
 #include <memory>
@@ -73,6 +74,7 @@ class Interpreter {
   std::vector<std::unique_ptr<Source>> sources_;
   EchoMode echo_ = EchoMode::Log;
   bool skipNextJump_ = false;
+  std::int64_t linesExecuted_ = 0;  // for SessionLimits::maxLines
 };
 
 }  // namespace sph

@@ -444,3 +444,30 @@ TEST_CASE("cli: shell, and -safe refusing it", "[cli]") {
     CHECK(r.err.find("ERROR: shell: refused: sph was started with -safe (stdin:1)\n") == 0);
   }
 }
+
+TEST_CASE("cli: -safe keeps the script's files inside the working folder", "[cli]") {
+  TempDir dir;
+  const std::string why = "-safe allows only relative paths below the working folder, without '..'";
+  // Each line fails on its own; the relative paths beside them work.
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"print hi file /tmp/sph_safe.txt", "print: cannot write '/tmp/sph_safe.txt': " + why},
+      {"print hi file ../sph_safe.txt", "print: cannot write '../sph_safe.txt': " + why},
+      {"log /tmp/sph_safe.log", "log: cannot write '/tmp/sph_safe.log': " + why},
+      {"include /etc/hostname", "include: cannot read '/etc/hostname': " + why},
+      {"include sub/../../x.sph", "include: cannot read 'sub/../../x.sph': " + why},
+  };
+  for (const auto& [line, message] : refused) {
+    INFO(line);
+    RUN_SPH(r, (Args{"-safe"}), line + "\n", dir.path());
+    CHECK(r.status == 1);
+    CHECK(r.err.rfind("ERROR: " + message + " (stdin:1)", 0) == 0);
+  }
+  CHECK_FALSE(std::filesystem::exists("/tmp/sph_safe.txt"));
+  RUN_SPH(ok, (Args{"-safe"}), "print hi file out/inside.txt\n", dir.path());
+  CHECK(ok.status == 0);
+  CHECK(dir.read("out/inside.txt") == "hi\n");
+  // Without -safe the same absolute path is fine.
+  RUN_SPH(free, Args{}, "print hi file " + dir.file("abs.txt") + "\n", dir.path());
+  CHECK(free.status == 0);
+  CHECK(dir.exists("abs.txt"));
+}
