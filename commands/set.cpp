@@ -78,6 +78,16 @@ std::vector<Setting> parseSettings(const Session& session, const Args& args) {
                       "first");
       }
       if (!s.lattice) args.failWith(i + 1, "mass auto needs a lattice: give lattice first");
+      // An H of thousands of lattice spacings (a typo, or a lattice in the wrong units) would
+      // sum over billions of points.
+      const double points = latticeKernelSumPoints(*s.lattice, s.dimension, s.pair->h);
+      if (points > 1e7) {
+        args.failWith(i + 1, fmt::format("mass auto sums the kernel over the lattice points "
+                                         "within 2H = {:g} m: {:.3g} of them for spacing {:g} "
+                                         "m; expected H of a few lattice spacings (at most 1e7 "
+                                         "points)",
+                                         2.0 * s.pair->h, points, s.lattice->cellSize()[0]));
+      }
       st.autoMass = true;
       st.rho0 = rho0;
       st.value.constant = massForDensity(*s.lattice, s.pair->kernel, s.dimension, s.pair->h, rho0);

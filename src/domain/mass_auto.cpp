@@ -7,6 +7,21 @@
 
 namespace sph {
 
+namespace {
+// How many cells the sum visits along each axis on either side of the centre.
+std::int64_t reachAlong(const Vec3& cell, int d, double h) {
+  return static_cast<std::int64_t>(std::ceil(2.0 * h / cell[d])) + 2;
+}
+}  // namespace
+
+double latticeKernelSumPoints(const Lattice& lattice, int dim, double h) {
+  double n = static_cast<double>(lattice.basis().size());
+  for (int d = 0; d < dim; ++d) {
+    n *= 2.0 * std::ceil(2.0 * h / lattice.cellSize()[d]) + 5.0;
+  }
+  return n;
+}
+
 // Visits every cell within the support (plus two cells for basis offsets) around the cell of
 // basis point 0 and adds W for each lattice point nearer than 2h.
 double latticeKernelSum(const Lattice& lattice, KernelKind kernel, int dim, double h) {
@@ -15,9 +30,7 @@ double latticeKernelSum(const Lattice& lattice, KernelKind kernel, int dim, doub
   const Vec3 x0 = basis.front().cwiseProduct(cell);
   const double support = 2.0 * h;
   std::int64_t reach[3] = {0, 0, 0};
-  for (int d = 0; d < dim; ++d) {
-    reach[d] = static_cast<std::int64_t>(std::ceil(support / cell[d])) + 2;
-  }
+  for (int d = 0; d < dim; ++d) reach[d] = reachAlong(cell, d, h);
   return withKernel(kernel, dim, h, [&](const auto& W) {
     double sum = 0.0;
     for (std::int64_t k = -reach[2]; k <= reach[2]; ++k) {

@@ -10,6 +10,10 @@ namespace sph {
 // kernel normalisation and, for 2D, the z = 0 plane of the lattice. (`set ... mass auto`.)
 double massForDensity(const Lattice& lattice, KernelKind kernel, int dim, double h, double rho0);
 
+// The number of lattice points the kernel sum visits (the cells within 2h, plus two), which
+// grows as (2h / spacing)^dim: callers refuse an H of thousands of spacings before summing.
+double latticeKernelSumPoints(const Lattice& lattice, int dim, double h);
+
 // The kernel sum Σ_b W(|x_0 - x_b|) itself (1/m^dim), the number density of the lattice as
 // the kernel sees it.
 double latticeKernelSum(const Lattice& lattice, KernelKind kernel, int dim, double h);

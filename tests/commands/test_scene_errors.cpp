@@ -248,6 +248,11 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
        "set: expected a mass in kg (> 0) or v_NAME, got 'v_nothing' (no variable 'nothing')"},
       {k2d, "set type 1 mass auto 1000",
        "set: mass auto needs the kernel and H of pair_style sph: give pair_style first"},
+      // Found by scripts/fuzz: H = 5 m on a 1 mm lattice summed over 4e8 points for minutes.
+      {k2d + "pair_style sph cubicspline 5.0013\n", "set type 1 mass auto 1000",
+       "set: mass auto sums the kernel over the lattice points within 2H = 10.0026 m: 4e+08 "
+       "of them for spacing 0.001 m; expected H of a few lattice spacings (at most 1e7 "
+       "points)"},
       {k2d, "set type 1 mass auto -1",
        "set: expected RHO0 after mass auto, a density in kg/m^3 (> 0), got '-1'"},
       {k2d, "set type 1 vz 1", "set: expected vz = 0 in 2D, got '1'"},
