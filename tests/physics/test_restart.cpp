@@ -96,9 +96,11 @@ size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+// Runs script in a fresh session, ends it with write_restart dir/name and returns the file.
+std::string restartAfter(const std::string& script, const TempDir& dir, const std::string& name) {
+  TestSession writer;
+  runScript(writer, script + "write_restart " + dir.file(name) + "\n");
+  return dir.read(name);
 }
 
 void writeFile(const std::string& path, const std::string& bytes) {
@@ -171,7 +173,7 @@ TEST_CASE("restart: two files are written in turn", "[restart]") {
   TestSession again;
   runScript(again, "read_restart " + b + "\n");
   CHECK(again.session().system().step == 40);
-  CHECK(readFile(a).size() > 0);
+  CHECK(dir.read("a.restart").size() > 0);
 }
 
 TEST_CASE("restart: outputs continue their files as one run would have written them", "[restart]") {
@@ -222,11 +224,10 @@ TEST_CASE("restart: a new process continues the run bit for bit", "[restart]") {
 TEST_CASE("restart: variables come back unless defined already", "[restart]") {
   TempDir dir;
   const std::string file = dir.file("v.restart");
-  TestSession writer;
-  runScript(writer, sceneScript(kScenes[0]) +
-                        "variable n index 7\nvariable k loop 3\nnext k\nvariable half equal "
-                        "step/2\nvariable name string water\nrun 4\nwrite_restart " +
-                        file + "\n");
+  restartAfter(sceneScript(kScenes[0]) +
+                   "variable n index 7\nvariable k loop 3\nnext k\nvariable half equal "
+                   "step/2\nvariable name string water\nrun 4\n",
+               dir, "v.restart");
   TestSession reader;
   std::string output;
   runScript(reader, "variable n index 99\nread_restart " + file + "\n", &output);
@@ -239,9 +240,7 @@ TEST_CASE("restart: read_restart refuses damaged and foreign files and changes n
           "[restart]") {
   TempDir dir;
   const std::string good = dir.file("good.restart");
-  TestSession writer;
-  runScript(writer, sceneScript(kScenes[0]) + "run 3\nwrite_restart " + good + "\n");
-  const std::string bytes = readFile(good);
+  const std::string bytes = restartAfter(sceneScript(kScenes[0]) + "run 3\n", dir, "good.restart");
   REQUIRE(bytes.size() > 1000);
   const std::string bad = dir.file("bad.restart");
 
@@ -292,13 +291,9 @@ TEST_CASE("restart: damage behind a valid checksum is an error, never a crash", 
   // Byte flips and cuts with the checksum recomputed reach the decoder and the replay: each
   // either reads (a changed number) or fails with one read_restart error, leaving the state.
   TempDir dir;
-  const std::string good = dir.file("good.restart");
-  TestSession writer;
-  runScript(writer, sceneScript(kScenes[1]) +
-                        "variable x equal 2*step\ndump d all vtu 2 snap_*.vtu\nrun 2\n"
-                        "write_restart " +
-                        good + "\n");
-  const std::string bytes = readFile(good);
+  const std::string bytes = restartAfter(
+      sceneScript(kScenes[1]) + "variable x equal 2*step\ndump d all vtu 2 snap_*.vtu\nrun 2\n",
+      dir, "good.restart");
   const std::string payload = bytes.substr(28);
   const auto withPayload = [&](const std::string& p) {
     BinaryWriter header;
