@@ -264,8 +264,9 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
     throw;
   } catch (const std::exception& e) {
     // A failure that is not the user's (out of memory, a bug): still one ERROR line.
-    throw LocatedError(formatError(std::string("internal error in ") + texts[0] + ": " + e.what(),
-                                   where, line, -1, 0));
+    // words, not texts: texts was moved into the command's Args.
+    throw LocatedError(
+        formatError("internal error in " + words[0].text + ": " + e.what(), where, line, -1, 0));
   }
 }
 
