@@ -24,7 +24,7 @@ void run(Session& session, const Args& args) {
     args.failWith(1, fmt::format("the lattice defined is {}D; define the lattice after dimension",
                                  s.lattice->dimension()));
   }
-  s.dimension = dimension;
+  s.setDimension(dimension);
 }
 }  // namespace
 

@@ -55,11 +55,14 @@ void run(Session& session, const Args& args) {
       args.failWith(
           1, fmt::format("{}: atom {} has a non-zero z or vz in a 2D scene", args[1], P.id[i]));
     }
-    if (!placeInBox(P.x[i], box, s.dimension)) {
+    Vec3 x = P.x[i];
+    if (!placeInBox(x, box, s.dimension)) {
       args.failWith(1, fmt::format("{}: atom {} at ({}, {}, {}) is outside the box", args[1],
-                                   P.id[i], P.x[i].x(), P.x[i].y(), P.x[i].z()));
+                                   P.id[i], x.x(), x.y(), x.z()));
     }
+    P.x[i] = x;
   }
+  P.setDimension(s.dimension);  // the file gives 3 components; z is 0 in 2D (checked above)
   s.box = box;
   s.ntypes = data.ntypes;
   s.typeMass = data.typeMass;

@@ -47,7 +47,7 @@ std::vector<size_t> members(const Particles& P, std::uint32_t bit) {
 void apply(Particles& P, const std::vector<size_t>& picked,
            const std::vector<std::array<std::optional<double>, 3>>& v, bool sum) {
   for (size_t n = 0; n < picked.size(); ++n) {
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < P.dimension(); ++d) {  // a 2D scene's vz is 0 (checked) and not stored
       if (!v[n][d]) continue;
       double& target = P.v[picked[n]][d];
       target = sum ? target + *v[n][d] : *v[n][d];

@@ -26,15 +26,12 @@ constexpr size_t kHeaderBytes = 8 + 4 + 8 + 8;
 
 template <typename T>
 constexpr size_t encodedBytes() {
-  if constexpr (std::is_same_v<T, Vec3>) return 24;
   return sizeof(T) <= 4 ? 4 : 8;
 }
 
 template <typename T>
 void writeValue(BinaryWriter& w, const T& v) {
-  if constexpr (std::is_same_v<T, Vec3>) {
-    w.vec3(v);
-  } else if constexpr (std::is_same_v<T, double>) {
+  if constexpr (std::is_same_v<T, double>) {
     w.f64(v);
   } else if constexpr (std::is_same_v<T, std::int64_t>) {
     w.i64(v);
@@ -46,9 +43,7 @@ void writeValue(BinaryWriter& w, const T& v) {
 
 template <typename T>
 void readValue(BinaryReader& r, T& v) {
-  if constexpr (std::is_same_v<T, Vec3>) {
-    v = r.vec3();
-  } else if constexpr (std::is_same_v<T, double>) {
+  if constexpr (std::is_same_v<T, double>) {
     v = r.f64();
   } else if constexpr (std::is_same_v<T, std::int64_t>) {
     v = r.i64();
@@ -59,6 +54,7 @@ void readValue(BinaryReader& r, T& v) {
 
 void writeParticles(BinaryWriter& w, const Particles& P) {
   const size_t n = P.owned();
+  w.u32(static_cast<std::uint32_t>(P.dimension()));  // vector fields have as many components
   w.u64(n);
   P.forEachField([&](const auto& field) {
     for (size_t i = 0; i < n; ++i) writeValue(w, field[i]);
@@ -66,6 +62,11 @@ void writeParticles(BinaryWriter& w, const Particles& P) {
 }
 
 void readParticles(BinaryReader& r, Particles& P) {
+  const std::uint32_t dimension = r.u32();
+  if (dimension != 2 && dimension != 3) {
+    throw BinaryFormatError(fmt::format("the particles have dimension {}", dimension));
+  }
+  P.setDimension(static_cast<int>(dimension));
   size_t bytesPerParticle = 0;
   P.forEachField([&](const auto& field) {
     bytesPerParticle += encodedBytes<typename std::decay_t<decltype(field)>::value_type>();
@@ -223,7 +224,7 @@ std::string encode(const Session& session) {
   for (const auto& entry : s.journal.entries()) w.strings(entry);
   writeScene(w, s);
   w.i64(s.step), w.f64(s.time), w.f64(s.dt), w.i64(s.lostParticles);
-  w.vec3s(s.lastBuild.positions);
+  w.vectors(s.lastBuild.positions);
   w.i64(s.lastBuild.step), w.f64(s.lastBuild.cutoff), w.u64(s.lastBuild.stateDigest);
   w.u64(s.restart.next);
   writeStates(w, s.fixes);
@@ -241,7 +242,7 @@ RestartImage decode(std::string_view payload) {
   for (auto& entry : image.journal) entry = r.strings();
   readScene(r, image.scene);
   image.step = r.i64(), image.time = r.f64(), image.dt = r.f64(), image.lostParticles = r.i64();
-  image.lastBuild.positions = r.vec3s();
+  image.lastBuild.positions = r.vectors();
   image.lastBuild.step = r.i64(), image.lastBuild.cutoff = r.f64();
   image.lastBuild.stateDigest = r.u64();
   image.restartNext = r.u64();
@@ -309,6 +310,12 @@ void apply(Session& session, RestartImage& image) {
   System& s = session.system();
   for (const auto& entry : image.journal) {
     if (restartRole(entry[0]) == RestartRole::Scene) {
+      if (image.scene.particles.dimension() != s.dimension ||
+          (!image.lastBuild.positions.empty() &&
+           image.lastBuild.positions.dimension() != s.dimension)) {
+        throw BinaryFormatError(fmt::format("its particles are {}D in a {}D scene",
+                                            image.scene.particles.dimension(), s.dimension));
+      }
       s.box = image.scene.box;
       s.ntypes = image.scene.ntypes;
       s.typeMass = image.scene.typeMass;

@@ -57,6 +57,12 @@ struct System {
   double dt = 1e-8;                // LAMMPS's default for units si; scenes set their own
   std::int64_t lostParticles = 0;  // dropped under thermo_modify lost ignore
 
+  // The scene's dimension, for the particle store too (which then holds no z in 2D).
+  void setDimension(int d) {
+    dimension = d;
+    particles.setDimension(d);
+  }
+
   Fix* findFix(const std::string& id) const;
   Compute* findCompute(const std::string& id) const;
   Dump* findDump(const std::string& id) const;

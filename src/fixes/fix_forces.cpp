@@ -33,7 +33,7 @@ void FixSetAddForce::postForce(RunContext& context) {
   Particles& P = context.system.particles;
   for (size_t i = 0; i < P.owned(); ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < P.dimension(); ++d) {
       if (!components_[d]) continue;
       if (set_) {
         P.f[i][d] = *components_[d];
@@ -46,10 +46,11 @@ void FixSetAddForce::postForce(RunContext& context) {
 
 void FixEnforce2d::postForce(RunContext& context) {
   Particles& P = context.system.particles;
+  if (P.dimension() == 2) return;  // the store of a 2D scene has no z to zero
   for (size_t i = 0; i < P.owned(); ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
-    P.f[i].z() = 0.0;
-    P.v[i].z() = 0.0;
+    P.f[i][2] = 0.0;
+    P.v[i][2] = 0.0;
   }
 }
 

@@ -4,20 +4,60 @@
 
 namespace sph {
 
+namespace {
+// The arrays of one vector field's components (as many as the scene has dimensions).
+struct Components {
+  double* c[3] = {nullptr, nullptr, nullptr};
+  explicit Components(VectorField& field) {
+    for (int d = 0; d < field.dimension(); ++d) c[d] = field.component(d).data();
+  }
+};
+
+// The kick-drift step of the moving particles, per component: a 2D scene does no z work.
+template <int Dim>
+void kickDrift(Particles& P, double dt, std::uint32_t bit) {
+  const Components x(P.x), v(P.v), f(P.f), vHalf(P.vHalf);
+  const double* mass = P.mass.data();
+  const std::uint32_t* mask = P.groupMask.data();
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!(mask[i] & bit)) continue;
+    for (int d = 0; d < Dim; ++d) {
+      const double a = f.c[d][i] / mass[i];
+      vHalf.c[d][i] = v.c[d][i] + 0.5 * dt * a;
+      x.c[d][i] += dt * vHalf.c[d][i];
+      v.c[d][i] += dt * a;
+    }
+  }
+}
+
+template <int Dim>
+void finalKick(Particles& P, double dt, std::uint32_t bit) {
+  const Components v(P.v), f(P.f), vHalf(P.vHalf);
+  const double* mass = P.mass.data();
+  const std::uint32_t* mask = P.groupMask.data();
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!(mask[i] & bit)) continue;
+    for (int d = 0; d < Dim; ++d) v.c[d][i] = vHalf.c[d][i] + 0.5 * dt * f.c[d][i] / mass[i];
+  }
+}
+}  // namespace
+
 void FixNveSph::initialIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
   const bool continuity = context.config.continuity, energy = context.config.energy;
+  if (!stationary_) {
+    P.dimension() == 2 ? kickDrift<2>(P, dt, groupBit()) : kickDrift<3>(P, dt, groupBit());
+  }
+  if (!continuity && !energy) return;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
-    if (!stationary_) {
-      const Vec3 a = P.f[i] / P.mass[i];
-      P.vHalf[i] = P.v[i] + 0.5 * dt * a;
-      P.x[i] += dt * P.vHalf[i];
-      P.v[i] += dt * a;
-    }
     if (continuity) {
       P.rhoHalf[i] = P.rho[i] + 0.5 * dt * P.drho[i];
       P.rho[i] += dt * P.drho[i];
@@ -33,11 +73,14 @@ void FixNveSph::finalIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
   const bool continuity = context.config.continuity, energy = context.config.energy;
+  if (!stationary_) {
+    P.dimension() == 2 ? finalKick<2>(P, dt, groupBit()) : finalKick<3>(P, dt, groupBit());
+  }
+  if (!continuity && !energy) return;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
-    if (!stationary_) P.v[i] = P.vHalf[i] + 0.5 * dt * P.f[i] / P.mass[i];
     if (continuity) P.rho[i] = P.rhoHalf[i] + 0.5 * dt * P.drho[i];
     if (energy) P.e[i] = P.eHalf[i] + 0.5 * dt * P.de[i];
   }

@@ -27,9 +27,12 @@ void BinaryWriter::f64s(const std::vector<double>& v) {
   for (double d : v) f64(d);
 }
 
-void BinaryWriter::vec3s(const std::vector<Vec3>& v) {
+void BinaryWriter::vectors(const VectorField& v) {
+  u32(static_cast<std::uint32_t>(v.dimension()));
   u64(v.size());
-  for (const Vec3& x : v) vec3(x);
+  v.forEachComponent([this](const std::vector<double>& c) {
+    for (double x : c) f64(x);
+  });
 }
 
 void BinaryWriter::i64s(const std::vector<std::int64_t>& v) {
@@ -103,9 +106,16 @@ std::vector<double> BinaryReader::f64s() {
   return v;
 }
 
-std::vector<Vec3> BinaryReader::vec3s() {
-  std::vector<Vec3> v(count(24));
-  for (Vec3& x : v) x = vec3();
+VectorField BinaryReader::vectors() {
+  const std::uint32_t dimension = u32();
+  if (dimension != 2 && dimension != 3) {
+    throw BinaryFormatError(fmt::format("a vector field has dimension {}", dimension));
+  }
+  VectorField v(static_cast<int>(dimension));
+  v.resize(count(8 * dimension));
+  v.forEachComponent([this](std::vector<double>& c) {
+    for (double& x : c) x = f64();
+  });
   return v;
 }
 

@@ -23,7 +23,8 @@ class BinaryWriter {
   void vec3(const Vec3& v) { f64(v[0]), f64(v[1]), f64(v[2]); }
   void strings(const std::vector<std::string>& v);
   void f64s(const std::vector<double>& v);
-  void vec3s(const std::vector<Vec3>& v);
+  // Its dimension, its length, then each component array.
+  void vectors(const VectorField& v);
   void i64s(const std::vector<std::int64_t>& v);
   void i32s(const std::vector<int>& v);
   void u32s(const std::vector<std::uint32_t>& v);
@@ -62,7 +63,7 @@ class BinaryReader {
   Vec3 vec3();
   std::vector<std::string> strings();
   std::vector<double> f64s();
-  std::vector<Vec3> vec3s();
+  VectorField vectors();
   std::vector<std::int64_t> i64s();
   std::vector<int> i32s();
   std::vector<std::uint32_t> u32s();

@@ -5,7 +5,7 @@
 
 namespace sph {
 
-void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, const Vec3& cellSize) {
+void CellGrid::build(const VectorField& x, size_t n, int dimension, const Vec3& cellSize) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (n > 0) lo = hi = x[0];
   for (size_t i = 1; i < n; ++i) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]);
@@ -29,17 +29,17 @@ void CellGrid::build(const std::vector<Vec3>& x, size_t n, int dimension, const 
     dims_[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * invCell_[d])) + 1;
   }
   const size_t cells = static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2];
-  cellIndex_.resize(n);
+  std::vector<std::uint32_t> cellIndex(n);  // per point, only while sorting
   start_.assign(cells + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const auto c = cellOf(x[i]);
-    cellIndex_[i] = static_cast<std::uint32_t>(index(c[0], c[1], c[2]));
-    ++start_[cellIndex_[i] + 1];
+    cellIndex[i] = static_cast<std::uint32_t>(index(c[0], c[1], c[2]));
+    ++start_[cellIndex[i] + 1];
   }
   for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   order_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (size_t i = 0; i < n; ++i) order_[fill[cellIndex_[i]]++] = static_cast<std::uint32_t>(i);
+  for (size_t i = 0; i < n; ++i) order_[fill[cellIndex[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 std::array<int, 3> CellGrid::cellOf(const Vec3& p) const {

@@ -14,11 +14,11 @@ class CellGrid {
  public:
   // Bins points [0, n) of x. The grid is coarsened if it would have far more cells than
   // points (a particle far away must not exhaust memory).
-  void build(const std::vector<Vec3>& x, size_t n, int dimension, double cellSize) {
+  void build(const VectorField& x, size_t n, int dimension, double cellSize) {
     build(x, n, dimension, Vec3::Constant(cellSize));
   }
   // Cells `cellSize[d]` wide in direction d.
-  void build(const std::vector<Vec3>& x, size_t n, int dimension, const Vec3& cellSize);
+  void build(const VectorField& x, size_t n, int dimension, const Vec3& cellSize);
 
   std::array<int, 3> cellOf(const Vec3& p) const;
   // The cell column of coordinate `value` in direction d, clamped to the grid.
@@ -32,13 +32,12 @@ class CellGrid {
   double cellWidth(int d) const { return 1.0 / invCell_[d]; }
   const std::vector<std::uint32_t>& start() const { return start_; }
   const std::vector<std::uint32_t>& order() const { return order_; }
-  const std::vector<std::uint32_t>& cellIndex() const { return cellIndex_; }  // per point
 
  private:
   Vec3 lo_ = Vec3::Zero();
   Vec3 invCell_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
-  std::vector<std::uint32_t> start_, order_, cellIndex_;
+  std::vector<std::uint32_t> start_, order_;
 };
 
 }  // namespace sph

@@ -11,9 +11,9 @@ namespace sph {
 // positions of that build again gives the same particle order, runs and ghosts, so the pair
 // sums keep their order and `run N` twice gives the bits of `run 2N`.
 struct NeighborBuildRecord {
-  std::vector<Vec3> positions;  // owned particles' positions at the build, in particle order
-  std::int64_t step = 0;        // the step of the build
-  double cutoff = 0.0;          // 2h + skin
+  VectorField positions;  // owned particles' positions at the build, in particle order
+  std::int64_t step = 0;  // the step of the build
+  double cutoff = 0.0;    // 2h + skin
   // particleStateDigest of the state the last run left; 0: no run left it (or it failed), so
   // the next run builds afresh.
   std::uint64_t stateDigest = 0;

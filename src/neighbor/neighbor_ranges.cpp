@@ -13,12 +13,12 @@ void NeighborRanges::build(const Particles& P, int dimension, double cutoff) {
   cutoff_ = cutoff;
   runsPerParticle_ = dimension == 3 ? 9 : 3;
   grid_.build(P.x, P.size(), dimension, cellSize(dimension, cutoff));
-  order_ = grid_.order();
-  sortedIndex_.resize(order_.size());
+  const std::vector<std::uint32_t>& order = grid_.order();
+  sortedIndex_.resize(order.size());
   identity_ = true;
-  for (size_t k = 0; k < order_.size(); ++k) {
-    sortedIndex_[order_[k]] = static_cast<std::uint32_t>(k);
-    identity_ = identity_ && order_[k] == k;
+  for (size_t k = 0; k < order.size(); ++k) {
+    sortedIndex_[order[k]] = static_cast<std::uint32_t>(k);
+    identity_ = identity_ && order[k] == k;
   }
   const auto& dims = grid_.dims();
   const auto& start = grid_.start();

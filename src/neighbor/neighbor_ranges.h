@@ -24,7 +24,7 @@ class NeighborRanges {
   void build(const Particles& particles, int dimension, double cutoff);
 
   // Sorted position k holds particle order()[k]; sortedIndex(i) is the inverse.
-  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<std::uint32_t>& order() const { return grid_.order(); }
   std::uint32_t sortedIndex(size_t i) const { return sortedIndex_[i]; }
   bool identityOrder() const { return identity_; }
   // The runs of owned particle i.
@@ -48,7 +48,7 @@ class NeighborRanges {
 
  private:
   CellGrid grid_;
-  std::vector<std::uint32_t> order_, sortedIndex_;
+  std::vector<std::uint32_t> sortedIndex_;
   std::vector<Run> runs_;
   std::vector<std::uint32_t> columnStart_;
   std::vector<std::vector<std::uint32_t>> byColour_;

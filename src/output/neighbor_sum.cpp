@@ -118,6 +118,8 @@ std::vector<double> neighborKernelSum(const Particles& particles, const Box& box
   withKernel(kernel, dim, h, [&](const auto& W) {
     const double support = W.support();
     const CellGrid g = buildGrid(particles, box, dim, support);
+    const double* x[3] = {nullptr, nullptr, nullptr};
+    for (int d = 0; d < dim; ++d) x[d] = particles.x.component(d).data();
     const auto cells = static_cast<long>(g.start.size() - 1);
 #pragma omp parallel for schedule(dynamic, 64)
     for (long cell = 0; cell < cells; ++cell) {
@@ -135,7 +137,7 @@ std::vector<double> neighborKernelSum(const Particles& particles, const Box& box
             const size_t b = g.sorted[k];
             double r2 = 0.0;
             for (int d = 0; d < dim; ++d) {
-              double dx = particles.x[a][d] - particles.x[b][d];
+              double dx = x[d][a] - x[d][b];
               if (g.periodic[d]) dx -= g.length[d] * std::round(dx / g.length[d]);
               r2 += dx * dx;
             }

@@ -25,15 +25,23 @@ void compact(std::vector<T>& field, const std::vector<bool>& remove) {
 }
 }  // namespace
 
+void Particles::setDimension(int dimension) {
+  for (VectorField* field : {&x, &v, &f, &vHalf}) {
+    if (dimension == 2 && field->dimension() == 3) {
+      const std::vector<double>& z = field->component(2);
+      if (std::any_of(z.begin(), z.end(), [](double c) { return c != 0.0; })) {
+        throw std::logic_error("Particles::setDimension(2) would drop a non-zero z");
+      }
+    }
+  }
+  for (VectorField* field : {&x, &v, &f, &vHalf}) field->setDimension(dimension);
+}
+
 void Particles::resizeOwned(size_t n) {
   clear();
   forEachField([n](auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    if constexpr (std::is_same_v<T, Vec3>) {
-      field.assign(n, Vec3::Zero());  // Eigen leaves T{} uninitialised
-    } else {
-      field.assign(n, T{});
-    }
+    field.assign(n, T{});
   });
   owned_ = n;
 }
@@ -50,11 +58,9 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
   id[i] = newId;
   type[i] = newType;
   groupMask[i] = 1u;
-  x[i] = position;
-  v[i] = vHalf[i] = f[i] = Vec3::Zero();
+  x[i] = position;  // new entries of the other fields are zero
   mass[i] = newMass;
   rho[i] = rhoHalf[i] = newRho;
-  p[i] = e[i] = eHalf[i] = drho[i] = de[i] = soundSpeed[i] = 0.0;
   return owned_++;
 }
 
@@ -107,7 +113,9 @@ std::int64_t Particles::maxId() const {
 }
 
 void Particles::clear() {
+  const int keep = dimension();
   *this = Particles();
+  setDimension(keep);
 }
 
 }  // namespace sph

@@ -1,35 +1,39 @@
 #pragma once
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
-namespace sph {
+#include "particles/vector_field.h"
 
-using Vec3 = Eigen::Vector3d;
+namespace sph {
 
 // The particle store, structure of arrays: one contiguous array per field. Owned particles
 // come first (indices 0..owned()-1), ghost particles (periodic images now, halo copies of
 // other ranks later) after them. A ghost is a copy of owned particle ghostSource[g - owned()]
-// shifted by ghostShift[g - owned()].
+// shifted by ghostShift[g - owned()]. Vector fields hold as many components as the scene has
+// dimensions (setDimension).
 class Particles {
  public:
   // State (owned and ghosts).
   std::vector<std::int64_t> id;
   std::vector<int> type;                 // 1..ntypes
   std::vector<std::uint32_t> groupMask;  // bit g set: member of group g (bit 0: all)
-  std::vector<Vec3> x, v;
+  VectorField x, v;
   std::vector<double> mass, rho, e;  // e: specific internal energy (J/kg)
   // Derived each step.
-  std::vector<Vec3> f;             // force (N), owned only meaningful
+  VectorField f;                   // force (N), owned only meaningful
   std::vector<double> p;           // pressure from the equation of state
   std::vector<double> drho, de;    // time derivatives of rho and e (owned)
   std::vector<double> soundSpeed;  // c from the equation of state
   // Integrator scratch: the half-step state of the kick-drift-kick scheme (owned).
-  std::vector<Vec3> vHalf;
+  VectorField vHalf;
   std::vector<double> rhoHalf, eHalf;
   // Ghost bookkeeping, one entry per ghost.
   std::vector<std::uint32_t> ghostSource;
   std::vector<Vec3> ghostShift;
+
+  int dimension() const { return x.dimension(); }
+  // 2 or 3. From 3 to 2 only where every z (of x, v, f, vHalf) is 0: a logic error otherwise.
+  void setDimension(int dimension);
 
   size_t owned() const { return owned_; }
   size_t size() const { return id.size(); }
@@ -54,12 +58,18 @@ class Particles {
   // zero): for readers (restart files) that then fill every field.
   void resizeOwned(size_t n);
 
-  // Calls f(field) for every per-particle array, owned and ghosts, ghost bookkeeping
-  // excepted, so that no field is forgotten (reordering, ghost copies, restart files).
+  // Calls f(array) for every per-particle array (each component of a vector field is one),
+  // owned and ghosts, ghost bookkeeping excepted, so that no field is forgotten (reordering,
+  // ghost copies, restart files).
   template <typename F>
   void forEachField(F&& f) {
-    f(id), f(type), f(groupMask), f(x), f(v), f(mass), f(rho), f(e), f(this->f), f(p), f(drho),
-        f(de), f(soundSpeed), f(vHalf), f(rhoHalf), f(eHalf);
+    f(id), f(type), f(groupMask);
+    x.forEachComponent(f), v.forEachComponent(f);
+    f(mass), f(rho), f(e);
+    this->f.forEachComponent(f);
+    f(p), f(drho), f(de), f(soundSpeed);
+    vHalf.forEachComponent(f);
+    f(rhoHalf), f(eHalf);
   }
   template <typename F>
   void forEachField(F&& f) const {

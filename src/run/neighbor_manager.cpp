@@ -42,8 +42,8 @@ bool NeighborManager::start(System& system) {
   // where they are now.
   P.clearGhosts();
   const std::int64_t step = record.step;
-  std::vector<Vec3> now(P.x.begin(), P.x.end());
-  std::copy(record.positions.begin(), record.positions.end(), P.x.begin());
+  const VectorField now = P.x;
+  P.x = record.positions;
   const std::int64_t currentStep = system.step;
   system.step = step;
   rebuild(system);
@@ -53,7 +53,7 @@ bool NeighborManager::start(System& system) {
       throw std::logic_error("neighbour restart: the positions of the last build re-sorted");
     }
   }
-  std::copy(now.begin(), now.end(), P.x.begin());
+  P.x.setPrefix(now);
   P.refreshGhosts();
   return true;
 }
@@ -78,7 +78,7 @@ void NeighborManager::rebuild(System& system) {
   ranges_.build(P, system.dimension, cutoff);
   if (needList_) list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
   NeighborBuildRecord& record = system.lastBuild;
-  record.positions.assign(P.x.begin(), P.x.begin() + static_cast<std::ptrdiff_t>(P.owned()));
+  record.positions = P.x.prefix(P.owned());
   record.step = system.step;
   record.cutoff = cutoff;
   record.stateDigest = 0;
@@ -96,12 +96,19 @@ bool NeighborManager::due(const System& system) const {
   if (!s.check) return true;
   const Particles& P = system.particles;
   const double limit2 = 0.25 * skin_ * skin_;
-  const std::vector<Vec3>& positionsAtBuild = system.lastBuild.positions;
+  const VectorField& atBuild = system.lastBuild.positions;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  const int dimension = P.dimension();
+  const double* x[3] = {P.x.component(0).data(), P.x.component(1).data(),
+                        dimension == 3 ? P.x.component(2).data() : nullptr};
+  const double* b[3] = {atBuild.component(0).data(), atBuild.component(1).data(),
+                        dimension == 3 ? atBuild.component(2).data() : nullptr};
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::int64_t i = 0; i < n; ++i) {
-    largest = std::max(largest, (P.x[i] - positionsAtBuild[i]).squaredNorm());
+    double moved2 = 0.0;
+    for (int d = 0; d < dimension; ++d) moved2 += (x[d][i] - b[d][i]) * (x[d][i] - b[d][i]);
+    largest = std::max(largest, moved2);
   }
   return largest > limit2;
 }

@@ -60,11 +60,13 @@ void checkFinite(const System& system, bool energy) {
   // of finite values, which the scan below then reports as nothing). Only then look for the
   // particle.
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  const double* x = P.x.empty() ? nullptr : P.x[0].data();
-  const double* v = P.v.empty() ? nullptr : P.v[0].data();
   double sum = 0.0;
+  for (int d = 0; d < P.dimension(); ++d) {
+    const double* x = P.x.component(d).data();
+    const double* v = P.v.component(d).data();
 #pragma omp parallel for simd schedule(static) reduction(+ : sum)
-  for (std::int64_t k = 0; k < 3 * n; ++k) sum += x[k] + v[k];
+    for (std::int64_t i = 0; i < n; ++i) sum += x[i] + v[i];
+  }
 #pragma omp parallel for simd schedule(static) reduction(+ : sum)
   for (std::int64_t i = 0; i < n; ++i) sum += P.rho[i] + (energy ? P.e[i] : 0.0);
   if (std::isfinite(sum)) return;

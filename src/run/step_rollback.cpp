@@ -13,9 +13,19 @@ void copyOwned(const std::vector<T>& from, size_t n, std::vector<T>& to) {
   for (std::int64_t i = 0; i < count; ++i) to[i] = from[i];
 }
 
+void copyOwned(const VectorField& from, size_t n, VectorField& to) {
+  to.setDimension(from.dimension());
+  to.resize(n);
+  for (int d = 0; d < from.dimension(); ++d) copyOwned(from.component(d), n, to.component(d));
+}
+
 template <typename T>
 void putBack(const std::vector<T>& saved, std::vector<T>& field) {
   std::copy(saved.begin(), saved.end(), field.begin());
+}
+
+void putBack(const VectorField& saved, VectorField& field) {
+  field.setPrefix(saved);
 }
 
 template <typename T>
@@ -40,8 +50,9 @@ void StepRollback::save(const Particles& P, bool energy) {
 
 void StepRollback::permute(const std::vector<std::uint32_t>& order) {
   if (whole_) return;  // the whole copy keeps its own order
-  reorder(x_, order, scratchVec_);
-  reorder(v_, order, scratchVec_);
+  for (VectorField* field : {&x_, &v_}) {
+    field->forEachComponent([&](std::vector<double>& c) { reorder(c, order, scratch_); });
+  }
   reorder(rho_, order, scratch_);
   reorder(p_, order, scratch_);
   if (energy_) reorder(e_, order, scratch_);

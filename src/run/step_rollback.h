@@ -9,10 +9,10 @@ namespace sph {
 
 // The state a failed step returns to, kept cheaply: a step changes only the integrated
 // fields (x, v, ρ, e) and the pressure of the owned particles in place, so those are copied
-// before it (72 bytes a particle rather than the whole store). A rebuild's reordering is
-// applied to the copy as well; only a step that removes lost particles keeps a whole copy,
-// taken just before the removal. Derived fields (forces, dρ/dt) are not restored: the next
-// run computes them afresh.
+// before it (40 to 72 bytes a particle, by dimension and energy, rather than the whole store). A
+// rebuild's reordering is applied to the copy as well; only a step that removes lost particles
+// keeps a whole copy, taken just before the removal. Derived fields (forces, dρ/dt) are not
+// restored: the next run computes them afresh.
 class StepRollback {
  public:
   void save(const Particles& particles, bool energy);
@@ -24,9 +24,8 @@ class StepRollback {
   void restore(Particles& particles);
 
  private:
-  std::vector<Vec3> x_, v_;
+  VectorField x_, v_;
   std::vector<double> rho_, e_, p_;
-  std::vector<Vec3> scratchVec_;
   std::vector<double> scratch_;
   bool energy_ = false;
   std::optional<Particles> whole_;

@@ -20,12 +20,18 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   if (needs.tensile) size(tensileR, 0.0);
   if (needs.diffusion) size(soundSpeed, 0.0), size(volume, 0.0);
   const std::uint32_t* from = order ? order->data() : nullptr;
+  const double* px[3] = {nullptr, nullptr, nullptr};
+  const double* pv[3] = {nullptr, nullptr, nullptr};
+  for (int d = 0; d < dimension; ++d) px[d] = P.x.component(d).data();
+  if (needs.velocity) {
+    for (int d = 0; d < dimension; ++d) pv[d] = P.v.component(d).data();
+  }
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const size_t i = from ? from[k] : static_cast<size_t>(k);
     for (int d = 0; d < dimension; ++d) {
-      x[d][k] = P.x[i][d];
-      if (needs.velocity) v[d][k] = P.v[i][d];
+      x[d][k] = px[d][i];
+      if (needs.velocity) v[d][k] = pv[d][i];
     }
     const double r = P.rho[i], p = P.p[i], inverseRho2 = 1.0 / (r * r);
     rho[k] = r;

@@ -128,7 +128,7 @@ TEST_CASE("the pair loop over candidate runs equals the loop over the index list
         // Without ghosts the runs' loop applies Newton's third law (each pair once): the pair
         // forces sum to zero and, with the columns coloured, two threads give the same bits.
         Vec3 total = Vec3::Zero();
-        for (size_t i = 0; i < byRuns.owned(); ++i) total += byRuns.f[i];
+        for (size_t i = 0; i < byRuns.owned(); ++i) total += byRuns.f[i].vec();
         INFO("net pair force / largest force " << total.norm() / fScale);
         CHECK(total.norm() < 1e-12 * fScale);
         const int threads = omp_get_max_threads();

@@ -94,7 +94,7 @@ namespace {
 // A square lattice of nx by ny particles of spacing dx in 2D, mass = rho dx^2, filling the box
 // [0, nx dx) x [0, ny dx) (periodic in x; periodic in y unless `surfaces`).
 void squareLattice(System& s, int nx, int ny, double dx, bool surfaces) {
-  s.dimension = 2;
+  s.setDimension(2);
   const double rho = 1000.0;
   test::setBox(s, Vec3(0, 0, -0.5 * dx), Vec3(nx * dx, ny * dx, 0.5 * dx), BoundaryKind::Periodic,
                surfaces ? BoundaryKind::Fixed : BoundaryKind::Periodic);
@@ -168,7 +168,7 @@ TEST_CASE("sph/integrity/atom is about 0.5 at a flat free surface, both kernels"
 
 TEST_CASE("sph/integrity/atom: a lone particle sees only itself, groups give 0", "[output]") {
   System s;
-  s.dimension = 2;
+  s.setDimension(2);
   test::addParticle(s, {1, 1, Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), 2.0, 1000});
   test::addParticle(s, {2, 1, Vec3(1, 0, 0), Vec3::Zero(), Vec3::Zero(), 3.0, 1000});
   s.particles.groupMask[1] |= 2u;

@@ -48,7 +48,7 @@ TEST_CASE("a particle crossing a periodic face keeps its neighbours", "[physics]
   const double dx = 0.001, L = 12 * dx;
   test::makeBox(s, 2, Vec3::Zero(), Vec3(L, L, 0.1), BoundaryKind::Periodic);
   test::fillLattice(s, Vec3::Zero(), Vec3(L, L, 0), dx, 1000.0);
-  for (auto& v : s.particles.v) v = Vec3(1.0, 0.3, 0.0);  // drift across the faces
+  s.particles.v.assign(s.particles.size(), Vec3(1.0, 0.3, 0.0));  // drift across the faces
   // Summation density is Σ m W over neighbours: it stays rho(lattice) for every particle only
   // if each one keeps all its neighbours while it and they cross faces.
   REQUIRE_FALSE(

@@ -12,6 +12,7 @@
 #include "../commands/test_session.h"
 #include "../shell/run_binary.h"
 #include "app/config_journal.h"
+#include "app/restart_file.h"
 #include "app/state_description.h"
 #include "io/binary_stream.h"
 #include "run/run_state_digest.h"
@@ -266,8 +267,8 @@ TEST_CASE("restart: read_restart refuses damaged and foreign files and changes n
   flipped[bytes.size() / 2] ^= 0x10;
   CHECK(errorReading(flipped) == prefix + "is corrupt: its checksum does not match its contents");
   std::string version = bytes;
-  version[8] = 2;
-  CHECK(errorReading(version).starts_with(prefix + "has restart format version 2; this sph"));
+  version[8] = 3;
+  CHECK(errorReading(version).starts_with(prefix + "has restart format version 3; this sph"));
   CHECK(errorReading(bytes + "x") ==
         prefix + fmt::format("is corrupt: 1 byte follows the {} bytes of state its header "
                              "announces",
@@ -297,7 +298,7 @@ TEST_CASE("restart: damage behind a valid checksum is an error, never a crash", 
   const std::string payload = bytes.substr(28);
   const auto withPayload = [&](const std::string& p) {
     BinaryWriter header;
-    header.u32(1), header.u64(p.size()), header.u64(byteChecksum(p));
+    header.u32(kRestartFormatVersion), header.u64(p.size()), header.u64(byteChecksum(p));
     return std::string("SPHRSTRT") + header.bytes() + p;
   };
   std::mt19937 random(12345);

@@ -71,8 +71,7 @@ TEST_CASE("particle shifting leaves a uniform periodic lattice where it is", "[p
   for (KernelKind kernel : {KernelKind::CubicSpline, KernelKind::Wendland}) {
     System s;
     makeLattice(s, kernel);
-    const std::vector<Vec3> before(s.particles.x.begin(),
-                                   s.particles.x.begin() + s.particles.owned());
+    const VectorField before = s.particles.x.prefix(s.particles.owned());
     FixSphShift fix("s", "all", 1u, 2.0, 0.2, true);
     NeighborList list;
     shiftOnce(s, fix, list);
@@ -101,8 +100,7 @@ TEST_CASE("particle shifting makes a perturbed lattice more uniform", "[physics]
     NeighborList list;
     double largest = 0.0;
     for (int k = 0; k < 20; ++k) {
-      const std::vector<Vec3> before(s.particles.x.begin(),
-                                     s.particles.x.begin() + s.particles.owned());
+      const VectorField before = s.particles.x.prefix(s.particles.owned());
       shiftOnce(s, fix, list);
       for (size_t i = 0; i < s.particles.owned(); ++i) {
         largest = std::max(largest, (s.particles.x[i] - before[i]).norm());
