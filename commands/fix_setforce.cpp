@@ -5,7 +5,8 @@
 
 namespace sph::commands {
 
-std::array<std::optional<double>, 3> forceComponents(const Args& args, bool allowNull) {
+std::array<std::optional<double>, 3> forceComponents(const Session& session, const Args& args,
+                                                     bool allowNull) {
   std::array<std::optional<double>, 3> c;
   const char* names[3] = {"FX", "FY", "FZ"};
   for (int d = 0; d < 3; ++d) {
@@ -13,13 +14,17 @@ std::array<std::optional<double>, 3> forceComponents(const Args& args, bool allo
     if (allowNull && args.word(i, "a force component") == "NULL") continue;
     c[d] = args.real(i, std::string(names[d]) + (allowNull ? " in N, or NULL" : " in N"));
   }
+  // A 2D store has no z component to act on: refuse a force the run would silently drop.
+  if (session.system().dimension == 2 && c[2] && *c[2] != 0.0) {
+    args.fail(6, allowNull ? "FZ = 0 or NULL in a 2D scene" : "FZ = 0 in a 2D scene");
+  }
   return c;
 }
 
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(4, 3, 3, "FX|NULL FY|NULL FZ|NULL after setforce");
-  const auto components = forceComponents(args, true);
+  const auto components = forceComponents(session, args, true);
   const FixTarget t = fixTarget(session, args);
   installFix(session,
              std::make_unique<FixSetAddForce>(t.id, t.group, t.groupBit, true, components));
@@ -33,7 +38,7 @@ Entry fixSetforceEntry() {
           "fix ID GROUP setforce FX|NULL FY|NULL FZ|NULL",
           R"help(Sets the components of the force (N) on each particle of the group after the
 pair forces and earlier fixes; NULL leaves a component alone. With 0 0 0 and an integrator,
-particles keep their velocity.
+particles keep their velocity. In a 2D scene FZ is 0 or NULL.
 
 Example:
   fix hold piston setforce 0 NULL 0)help",

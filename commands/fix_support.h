@@ -34,7 +34,9 @@ inline void installFix(Session& session, std::unique_ptr<Fix> fix) {
   session.system().fixes.push_back(std::move(fix));
 }
 
-// FX FY FZ of setforce and addforce (words 4-6): numbers, or NULL where `allowNull`.
-std::array<std::optional<double>, 3> forceComponents(const Args& args, bool allowNull);
+// FX FY FZ of setforce and addforce (words 4-6): numbers, or NULL where `allowNull`; FZ is 0
+// (or NULL) in a 2D scene.
+std::array<std::optional<double>, 3> forceComponents(const Session& session, const Args& args,
+                                                     bool allowNull);
 
 }  // namespace sph::commands

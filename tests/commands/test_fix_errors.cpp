@@ -257,6 +257,10 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
       {"", "fix a all addforce NULL 0 0", "fix addforce: expected FX in N, got 'NULL'"},
       {"", "fix a all addforce 0 NULL 0", "fix addforce: expected FY in N, got 'NULL'"},
       {"", "fix a all addforce 0 0 z", "fix addforce: expected FZ in N, got 'z'"},
+      {k2d, "fix a all addforce 0 0 1e-6",
+       "fix addforce: expected FZ = 0 in a 2D scene, got '1e-6'"},
+      {k2d, "fix a all setforce NULL NULL 2",
+       "fix setforce: expected FZ = 0 or NULL in a 2D scene, got '2'"},
       // enforce2d
       {"", "fix a all enforce2d", "fix enforce2d: needs dimension 2"},
       {k2d, "fix a all enforce2d x",
