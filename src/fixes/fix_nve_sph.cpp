@@ -5,18 +5,11 @@
 namespace sph {
 
 namespace {
-// The arrays of one vector field's components (as many as the scene has dimensions).
-struct Components {
-  double* c[3] = {nullptr, nullptr, nullptr};
-  explicit Components(VectorField& field) {
-    for (int d = 0; d < field.dimension(); ++d) c[d] = field.component(d).data();
-  }
-};
-
 // The kick-drift step of the moving particles, per component: a 2D scene does no z work.
 template <int Dim>
 void kickDrift(Particles& P, double dt, std::uint32_t bit) {
-  const Components x(P.x), v(P.v), f(P.f), vHalf(P.vHalf);
+  const auto x = P.x.pointers(), v = P.v.pointers(), f = P.f.pointers();
+  const auto vHalf = P.vHalf.pointers();
   const double* mass = P.mass.data();
   const std::uint32_t* mask = P.groupMask.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
@@ -24,24 +17,24 @@ void kickDrift(Particles& P, double dt, std::uint32_t bit) {
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(mask[i] & bit)) continue;
     for (int d = 0; d < Dim; ++d) {
-      const double a = f.c[d][i] / mass[i];
-      vHalf.c[d][i] = v.c[d][i] + 0.5 * dt * a;
-      x.c[d][i] += dt * vHalf.c[d][i];
-      v.c[d][i] += dt * a;
+      const double a = f[d][i] / mass[i];
+      vHalf[d][i] = v[d][i] + 0.5 * dt * a;
+      x[d][i] += dt * vHalf[d][i];
+      v[d][i] += dt * a;
     }
   }
 }
 
 template <int Dim>
 void finalKick(Particles& P, double dt, std::uint32_t bit) {
-  const Components v(P.v), f(P.f), vHalf(P.vHalf);
+  const auto v = P.v.pointers(), f = P.f.pointers(), vHalf = P.vHalf.pointers();
   const double* mass = P.mass.data();
   const std::uint32_t* mask = P.groupMask.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(mask[i] & bit)) continue;
-    for (int d = 0; d < Dim; ++d) v.c[d][i] = vHalf.c[d][i] + 0.5 * dt * f.c[d][i] / mass[i];
+    for (int d = 0; d < Dim; ++d) v[d][i] = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i];
   }
 }
 }  // namespace

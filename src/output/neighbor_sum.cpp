@@ -115,11 +115,11 @@ std::vector<double> neighborKernelSum(const Particles& particles, const Box& box
   std::vector<double> sum(n, 0.0);
   if (n == 0) return sum;
   const int dim = dimension == 2 ? 2 : 3;
+  if (dim > particles.dimension()) throw std::logic_error("neighborKernelSum: a 2D store for 3D");
   withKernel(kernel, dim, h, [&](const auto& W) {
     const double support = W.support();
     const CellGrid g = buildGrid(particles, box, dim, support);
-    const double* x[3] = {nullptr, nullptr, nullptr};
-    for (int d = 0; d < dim; ++d) x[d] = particles.x.component(d).data();
+    const auto x = particles.x.pointers();
     const auto cells = static_cast<long>(g.start.size() - 1);
 #pragma omp parallel for schedule(dynamic, 64)
     for (long cell = 0; cell < cells; ++cell) {

@@ -2,7 +2,6 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <vector>
@@ -70,6 +69,14 @@ class VectorField {
   // Component d (< dimension()) of every element.
   std::vector<double>& component(int d) { return c_[checked(d)]; }
   const std::vector<double>& component(int d) const { return c_[checked(d)]; }
+  // The component arrays' data, nullptr beyond the scene's dimension: for loops that index
+  // x[d][i] with d < dimension().
+  std::array<double*, 3> pointers() {
+    return {c_[0].data(), c_[1].data(), dimension_ == 3 ? c_[2].data() : nullptr};
+  }
+  std::array<const double*, 3> pointers() const {
+    return {c_[0].data(), c_[1].data(), dimension_ == 3 ? c_[2].data() : nullptr};
+  }
   // f(component array) for each of the scene's components.
   template <typename F>
   void forEachComponent(F&& f) {
@@ -143,9 +150,6 @@ inline Vec3 operator+(const VectorField::Ref& a, const Vec3& b) {
 inline Vec3 operator+(const Vec3& a, const VectorField::Ref& b) {
   return a + b.vec();
 }
-inline Vec3 operator+(const VectorField::Ref& a, const VectorField::Ref& b) {
-  return a.vec() + b.vec();
-}
 inline Vec3 operator-(const VectorField::Ref& a, const Vec3& b) {
   return a.vec() - b;
 }
@@ -166,9 +170,6 @@ inline bool operator==(const VectorField::Ref& a, const Vec3& b) {
 }
 inline bool operator==(const VectorField::Ref& a, const VectorField::Ref& b) {
   return a.vec() == b.vec();
-}
-inline bool operator!=(const VectorField::Ref& a, const VectorField::Ref& b) {
-  return !(a == b);
 }
 
 }  // namespace sph

@@ -99,10 +99,7 @@ bool NeighborManager::due(const System& system) const {
   const VectorField& atBuild = system.lastBuild.positions;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   const int dimension = P.dimension();
-  const double* x[3] = {P.x.component(0).data(), P.x.component(1).data(),
-                        dimension == 3 ? P.x.component(2).data() : nullptr};
-  const double* b[3] = {atBuild.component(0).data(), atBuild.component(1).data(),
-                        dimension == 3 ? atBuild.component(2).data() : nullptr};
+  const auto x = P.x.pointers(), b = atBuild.pointers();
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::int64_t i = 0; i < n; ++i) {

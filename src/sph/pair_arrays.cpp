@@ -1,9 +1,12 @@
 #include "sph/pair_arrays.h"
 
+#include <stdexcept>
+
 namespace sph {
 
 void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
                       const std::vector<std::uint32_t>* order, size_t padding) {
+  if (dimension > P.dimension()) throw std::logic_error("PairArrays::pack: a 2D store for 3D");
   const std::int64_t n = static_cast<std::int64_t>(P.size());
   const size_t total = static_cast<size_t>(n) + padding;
   const auto size = [total, padding](std::vector<double>& field, double value) {
@@ -20,12 +23,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   if (needs.tensile) size(tensileR, 0.0);
   if (needs.diffusion) size(soundSpeed, 0.0), size(volume, 0.0);
   const std::uint32_t* from = order ? order->data() : nullptr;
-  const double* px[3] = {nullptr, nullptr, nullptr};
-  const double* pv[3] = {nullptr, nullptr, nullptr};
-  for (int d = 0; d < dimension; ++d) px[d] = P.x.component(d).data();
-  if (needs.velocity) {
-    for (int d = 0; d < dimension; ++d) pv[d] = P.v.component(d).data();
-  }
+  const auto px = P.x.pointers(), pv = P.v.pointers();
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const size_t i = from ? from[k] : static_cast<size_t>(k);
