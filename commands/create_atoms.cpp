@@ -109,6 +109,7 @@ void run(Session& session, const Args& args) {
                                  limitText(session.limits.maxParticles), points.size(), total));
   }
   P.clearGhosts();
+  P.reserve(P.owned() + points.size());
   std::int64_t id = P.maxId();
   const double mass = s.typeMass[static_cast<size_t>(type)];
   for (const Vec3& x : points) P.addOwned(++id, static_cast<int>(type), x, mass, 0.0);

@@ -50,6 +50,10 @@ void Particles::resizeAll(size_t n) {
   forEachField([n](auto& field) { field.resize(n); });
 }
 
+void Particles::reserve(size_t n) {
+  forEachField([n](auto& field) { field.reserve(n); });
+}
+
 size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position, double newMass,
                            double newRho) {
   if (ghosts() != 0) throw std::logic_error("Particles::addOwned with ghosts present");

@@ -42,6 +42,9 @@ class Particles {
   // Appends an owned particle (only while there are no ghosts); returns its index. Velocity,
   // force, pressure and energy start at zero.
   size_t addOwned(std::int64_t id, int type, const Vec3& position, double mass, double rho);
+  // Room for n particles in every field, so that adding them one by one does not leave up to
+  // twice the memory in capacity and freed copies (create_atoms knows its count up front).
+  void reserve(size_t n);
   // Removes the owned particles with remove[i] true, keeping the order of the others.
   void removeOwned(const std::vector<bool>& remove);
   // Reorders owned particles: new index k holds old particle order[k] (a permutation).
