@@ -64,22 +64,40 @@ option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # two cores, so by default sanitizer builds leave that one file uninstrumented (the physics
 # tests check its results; the neighbour structures it indexes are built instrumented).
 option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" OFF)
+# -O1 (after the build type's -O3) and -g1 (line tables, enough for the reports' stack traces)
+# compile in about 0.55 of the time of -O3 -g; the pair loop keeps -O3.
 if(SPH_SANITIZE OR SPH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+  list(APPEND SPH_PAIR_LOOP_OPTIONS -O3)
   if(NOT SPH_SANITIZE_PAIR_LOOP)
     list(APPEND SPH_PAIR_LOOP_OPTIONS -fno-sanitize=all)
   endif()
 endif()
-set_source_files_properties(src/sph/force_loop.cpp PROPERTIES COMPILE_OPTIONS
-                            "${SPH_PAIR_LOOP_OPTIONS}")
+# The pair loop: one file per kernel and dimension, each instantiating it for every
+# combination of terms (the build's longest compilations), and its dispatcher.
+file(GLOB SPH_PAIR_LOOP_SOURCES CONFIGURE_DEPENDS src/sph/pair_loop_*.cpp)
+set_source_files_properties(src/sph/force_loop.cpp ${SPH_PAIR_LOOP_SOURCES}
+                            PROPERTIES COMPILE_OPTIONS "${SPH_PAIR_LOOP_OPTIONS}")
 
-# The engine and shell as a library: everything under src/ but main.cpp.
+# Static and object libraries do not wait for the libraries they use to be built, so that
+# make -j2 keeps both cores busy across targets (the executables still link last).
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
+
+# The engine and shell as a library: everything under src/ but main.cpp. The pair loop's files
+# come first, so that the others fill the second core while they compile.
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(sph_engine STATIC ${SPH_ENGINE_SOURCES})
+list(REMOVE_ITEM SPH_ENGINE_SOURCES ${SPH_PAIR_LOOP_SOURCES})
+add_library(sph_engine STATIC ${SPH_PAIR_LOOP_SOURCES} ${SPH_ENGINE_SOURCES})
 target_include_directories(sph_engine PUBLIC src)
+# Precompiled headers: most of each file's compile time is parsing the same standard, fmt and
+# Eigen headers (and Catch2's in the tests). The pair loop's files have options of their own.
+target_precompile_headers(sph_engine PRIVATE <algorithm> <array> <cmath> <cstdint> <memory>
+                          <optional> <string> <string_view> <vector> <Eigen/Core> <fmt/format.h>)
+set_source_files_properties(src/sph/force_loop.cpp ${SPH_PAIR_LOOP_SOURCES}
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(sph_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
                                         PkgConfig::READLINE ${VTK_LIBRARIES})
 
@@ -88,6 +106,7 @@ file(GLOB SPH_COMMAND_SOURCES CONFIGURE_DEPENDS commands/*.cpp)
 add_library(sph_commands STATIC ${SPH_COMMAND_SOURCES})
 target_include_directories(sph_commands PUBLIC .)
 target_link_libraries(sph_commands PUBLIC sph_engine)
+target_precompile_headers(sph_commands PRIVATE commands/commands.h <fmt/format.h>)
 
 add_executable(sph src/app/main.cpp)
 target_link_libraries(sph PRIVATE sph_commands)
@@ -97,14 +116,24 @@ set_target_properties(sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 enable_testing()
 file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 list(FILTER SPH_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/fuzz_target\\.cpp$")
-add_executable(sph_tests ${SPH_TEST_SOURCES})
-target_link_libraries(sph_tests PRIVATE sph_commands Catch2::Catch2)
-target_include_directories(sph_tests PRIVATE tests)
-target_compile_definitions(sph_tests PRIVATE SPH_BINARY="$<TARGET_FILE:sph>"
-                                             SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The test files as an object library, so that they compile alongside the engine's.
+add_library(sph_test_objects OBJECT ${SPH_TEST_SOURCES})
+target_link_libraries(sph_test_objects PUBLIC sph_commands Catch2::Catch2)
+target_include_directories(sph_test_objects PRIVATE tests)
+target_precompile_headers(sph_test_objects PRIVATE <catch2/catch.hpp> <filesystem> <fstream>
+                          <sstream> <fmt/format.h> commands/commands.h)
+# Catch2's main needs CATCH_CONFIG_MAIN before its header.
+set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+target_compile_definitions(sph_test_objects PRIVATE SPH_BINARY="$<TARGET_FILE:sph>"
+                                                    SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(sph_tests)
+target_link_libraries(sph_tests PRIVATE sph_test_objects)
 add_dependencies(sph_tests sph)
 include(Catch)
-catch_discover_tests(sph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# ctest -j2 runs two test processes on two cores: one OpenMP thread each, or they oversubscribe
+# the machine 10-20x (tests of threading set their own thread count).
+catch_discover_tests(sph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 if(SPH_FUZZ)
   add_executable(sph_fuzz tests/fuzz/fuzz_target.cpp tests/fuzz/fuzz_one_input.cpp)

@@ -49,7 +49,9 @@ OutputField parseDumpField(const Session& session, const Args& args, size_t i, b
   if (!field || (!vectors && field->components != 1)) {
     std::string names;
     for (const auto& f : particleFields()) {
-      if (vectors || f.components == 1) names += (names.empty() ? "" : " ") + std::string(f.name);
+      if (!vectors && f.components != 1) continue;
+      if (!names.empty()) names += ' ';
+      names += f.name;
     }
     args.fail(i, fmt::format("a field ({}) or c_ID", names));
   }
