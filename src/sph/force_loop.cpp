@@ -66,15 +66,24 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
               ranges ? 8 : 0);
   const bool halfRuns = ranges && P.ghosts() == 0;
   if (halfRuns) {
-    // Sized for the fields this scene sums, so a 2D scene holds no z and no unused field.
-    const auto sized = [&](int field, bool used) {
-      std::vector<double>& sums = arrays.reactions[static_cast<size_t>(field)];
-      sums.resize(used ? P.size() : 0);
-      return used ? sums.data() : nullptr;
+    // Where the sorted order is the particles' own (the rebuild sorts the store, so it is
+    // unless a scene has ghosts), the loop sums straight into f, dρ/dt and de/dt, which it
+    // overwrites anyway: no arrays of its own. Otherwise arrays sized for the fields this
+    // scene sums, so that a 2D scene holds no z and no unused field.
+    const bool inPlace = ranges->identityOrder();
+    const auto f = P.f.pointers();
+    const auto sums = [&](int field, bool used, double* own) {
+      std::vector<double>& sorted = arrays.reactions[static_cast<size_t>(field)];
+      if (!used || inPlace) std::vector<double>().swap(sorted);
+      if (!used) return static_cast<double*>(nullptr);
+      if (inPlace) return own;
+      sorted.resize(P.size());
+      return sorted.data();
     };
     data.reactions =
-        Reactions{sized(0, true), sized(1, true), sized(2, dimension == 3),
-                  sized(3, terms & (kContinuity | kDiffusion)), sized(4, terms & kEnergy)};
+        Reactions{sums(0, true, f[0]), sums(1, true, f[1]), sums(2, dimension == 3, f[2]),
+                  sums(3, terms & (kContinuity | kDiffusion), P.drho.data()),
+                  sums(4, terms & kEnergy, P.de.data())};
   }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
