@@ -61,10 +61,11 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     needs.diffusion = true;
   }
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
-  // A run rounded up to whole vectors reads at most kLanes - 1 entries past the particles.
-  arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr,
-              ranges ? 8 : 0);
+  // A run of the gather loop rounded up to whole vectors reads at most kLanes - 1 entries past
+  // the particles; the half-run loop stops at each run's end.
   const bool halfRuns = ranges && P.ghosts() == 0;
+  arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr,
+              ranges && !halfRuns ? 8 : 0);
   if (halfRuns) {
     // Where the sorted order is the particles' own (the rebuild sorts the store, so it is
     // unless a scene has ghosts), the loop sums straight into f, dρ/dt and de/dt, which it

@@ -4,6 +4,12 @@
 
 namespace sph {
 
+namespace {
+void release(std::vector<double>& field) {
+  std::vector<double>().swap(field);
+}
+}  // namespace
+
 void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
                       const std::vector<std::uint32_t>* order, size_t padding) {
   if (dimension > P.dimension()) throw std::logic_error("PairArrays::pack: a 2D store for 3D");
@@ -12,31 +18,57 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   const auto size = [total, padding](std::vector<double>& field, double value) {
     field.resize(total);
     std::fill(field.end() - static_cast<std::ptrdiff_t>(padding), field.end(), value);
+    return field.data();
   };
+  // In the store's own order and without padding, the loop reads x, v, ρ, m and c where they
+  // are: copies would only cost memory (40 bytes a particle in 2D, 56 in 3D).
+  const bool inPlace = !order && padding == 0;
   // Far but finite, so that r² stays finite and the padding falls outside 2h.
   constexpr double kFar = 1e30;
-  for (int d = 0; d < dimension; ++d) {
-    size(x[d], kFar);
-    if (needs.velocity) size(v[d], 0.0);
-  }
-  size(rho, 1.0), size(mass, 0.0), size(pOverRho2, 0.0);
-  if (needs.tensile) size(tensileR, 0.0);
-  if (needs.diffusion) size(soundSpeed, 0.0), size(volume, 0.0);
-  const std::uint32_t* from = order ? order->data() : nullptr;
   const auto px = P.x.pointers(), pv = P.v.pointers();
+  view = View{};
+  for (int d = 0; d < 3; ++d) {
+    if (inPlace || d >= dimension) release(x[d]);
+    if (inPlace || d >= dimension || !needs.velocity) release(v[d]);
+  }
+  for (int d = 0; d < dimension; ++d) {
+    view.x[d] = inPlace ? px[d] : size(x[d], kFar);
+    if (needs.velocity) view.v[d] = inPlace ? pv[d] : size(v[d], 0.0);
+  }
+  if (inPlace) release(rho), release(mass);
+  view.rho = inPlace ? P.rho.data() : size(rho, 1.0);
+  view.mass = inPlace ? P.mass.data() : size(mass, 0.0);
+  view.pOverRho2 = size(pOverRho2, 0.0);
+  if (needs.tensile) {
+    view.tensileR = size(tensileR, 0.0);
+  } else {
+    release(tensileR);
+  }
+  if (needs.diffusion) {
+    if (inPlace) release(soundSpeed);
+    view.soundSpeed = inPlace ? P.soundSpeed.data() : size(soundSpeed, 0.0);
+    view.volume = size(volume, 0.0);
+  } else {
+    release(soundSpeed), release(volume);
+  }
+  const std::uint32_t* from = order ? order->data() : nullptr;
+  const bool copy = !inPlace;
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const size_t i = from ? from[k] : static_cast<size_t>(k);
-    for (int d = 0; d < dimension; ++d) {
-      x[d][k] = px[d][i];
-      if (needs.velocity) v[d][k] = pv[d][i];
-    }
     const double r = P.rho[i], p = P.p[i], inverseRho2 = 1.0 / (r * r);
-    rho[k] = r;
-    mass[k] = P.mass[i];
+    if (copy) {
+      for (int d = 0; d < dimension; ++d) {
+        x[d][k] = px[d][i];
+        if (needs.velocity) v[d][k] = pv[d][i];
+      }
+      rho[k] = r;
+      mass[k] = P.mass[i];
+      if (needs.diffusion) soundSpeed[k] = P.soundSpeed[i];
+    }
     pOverRho2[k] = p * inverseRho2;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.diffusion) soundSpeed[k] = P.soundSpeed[i], volume[k] = P.mass[i] / r;
+    if (needs.diffusion) volume[k] = P.mass[i] / r;
   }
 }
 

@@ -12,6 +12,14 @@ namespace sph {
 // and reads no z, and the per-particle quantities P/ρ² and Monaghan's R are computed here once
 // per particle instead of once per pair.
 struct PairArrays {
+  // What the loop reads: the arrays below, or the store's own where they would be copies.
+  struct View {
+    const double* x[3] = {nullptr, nullptr, nullptr};
+    const double* v[3] = {nullptr, nullptr, nullptr};
+    const double *rho = nullptr, *mass = nullptr, *pOverRho2 = nullptr, *tensileR = nullptr,
+                 *soundSpeed = nullptr, *volume = nullptr;
+  };
+  View view;
   std::array<std::vector<double>, 3> x, v;
   std::vector<double> rho, mass;
   std::vector<double> pOverRho2;   // P/ρ²
@@ -29,7 +37,8 @@ struct PairArrays {
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
   // entry k from particle (*order)[k], or k without an order. After the particles come
   // `padding` entries of a massless particle far away, so that a loop may read whole vectors
-  // past the last particle.
+  // past the last particle. Without an order and padding, `view` points at the store's x, v,
+  // ρ, m and c instead of copies (valid until the store changes).
   void pack(const Particles& particles, int dimension, const Needs& needs,
             const std::vector<std::uint32_t>* order = nullptr, size_t padding = 0);
 };

@@ -44,18 +44,18 @@ class PairTerms {
         invWdp(d.invWdp),
         nu(d.nu),
         deltaH(d.delta * d.h),
-        x0(d.A.x[0].data()),
-        x1(d.A.x[1].data()),
-        x2(z ? d.A.x[2].data() : nullptr),
-        v0(needVelocity ? d.A.v[0].data() : nullptr),
-        v1(needVelocity ? d.A.v[1].data() : nullptr),
-        v2(needVelocity && z ? d.A.v[2].data() : nullptr),
-        rho(d.A.rho.data()),
-        mass(d.A.mass.data()),
-        pr(d.A.pOverRho2.data()),
-        R(tensCorr ? d.A.tensileR.data() : nullptr),
-        c(diffusion ? d.A.soundSpeed.data() : nullptr),
-        volume(diffusion ? d.A.volume.data() : nullptr) {}
+        x0(d.A.view.x[0]),
+        x1(d.A.view.x[1]),
+        x2(z ? d.A.view.x[2] : nullptr),
+        v0(needVelocity ? d.A.view.v[0] : nullptr),
+        v1(needVelocity ? d.A.view.v[1] : nullptr),
+        v2(needVelocity && z ? d.A.view.v[2] : nullptr),
+        rho(d.A.view.rho),
+        mass(d.A.view.mass),
+        pr(d.A.view.pOverRho2),
+        R(tensCorr ? d.A.view.tensileR : nullptr),
+        c(diffusion ? d.A.view.soundSpeed : nullptr),
+        volume(diffusion ? d.A.view.volume : nullptr) {}
 
   // The centre particle's values, read once for all its pairs.
   struct Centre {
