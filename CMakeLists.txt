@@ -61,7 +61,7 @@ endif()
 # test suite's second build in scripts/test); any report ends the process with an error.
 option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # The pair loop's hundreds of instantiations take over 20 minutes to compile instrumented on
-# two cores, so by default sanitizer builds leave that one file uninstrumented (the physics
+# two cores, so by default sanitizer builds leave its files uninstrumented (the physics
 # tests check its results; the neighbour structures it indexes are built instrumented).
 option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" OFF)
 # -O1 (after the build type's -O3) and -g1 (line tables, enough for the reports' stack traces)

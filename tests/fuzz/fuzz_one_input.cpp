@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,16 +22,31 @@ namespace sph::fuzz {
 
 namespace fs = std::filesystem;
 
+namespace {
+std::string& scratchFolder() {
+  static std::string folder;
+  return folder;
+}
+// The scratch folder goes with the process (it is the working directory until then).
+void removeScratchFolder() {
+  std::error_code ignored;
+  fs::remove_all(scratchFolder(), ignored);
+}
+}  // namespace
+
 std::string prepareProcess() {
-  static const std::string folder = [] {
+  static const bool prepared = [] {
     std::string pattern = (fs::temp_directory_path() / "sph-fuzz-XXXXXX").string();
     if (!::mkdtemp(pattern.data())) throw std::runtime_error("fuzz: cannot make a scratch folder");
+    scratchFolder() = pattern;
+    std::atexit(removeScratchFolder);
     fs::current_path(pattern);
     setFilesConfined(true);
     omp_set_num_threads(1);
-    return pattern;
+    return true;
   }();
-  return folder;
+  (void)prepared;
+  return scratchFolder();
 }
 
 std::string runOneInput(std::string_view input) {
