@@ -1,5 +1,7 @@
 #include "app/command_line.h"
 
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "app/registry.h"
@@ -8,8 +10,11 @@
 namespace sph {
 
 namespace {
+// Every option is '-' and a letter (or "--"), so a negative number such as -1 or -.5 is a
+// value (of -var), not an option.
 bool isFlag(const std::string& word) {
-  return word.size() > 1 && word[0] == '-';
+  return word.size() > 1 && word[0] == '-' &&
+         (std::isalpha(static_cast<unsigned char>(word[1])) || word[1] == '-');
 }
 }  // namespace
 

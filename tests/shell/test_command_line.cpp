@@ -136,6 +136,12 @@ TEST_CASE("cli: -var defines an index variable that the script does not override
     CHECK(r.out == "value a\nvalue b\ndone\n");
     CHECK(r.err.empty());
   }
+  SECTION("-var with negative numbers (values, not options)") {
+    RUN_SPH(r, (Args{"-var", "n", "-1", "-.5", "-2e3", "-in", "in.loop"}), "", dir.path());
+    CHECK(r.status == 0);
+    CHECK(r.out == "value -1\nvalue -.5\nvalue -2e3\ndone\n");
+    CHECK(r.err.empty());
+  }
   SECTION("-var without values") {
     RUN_SPH(r, (Args{"-var", "n", "-in", "in.loop"}), "", dir.path());
     CHECK(r.status == 1);
