@@ -21,7 +21,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
     return field.data();
   };
   // In the store's own order and without padding, the loop reads x, v, ρ, m and c where they
-  // are: copies would only cost memory (40 bytes a particle in 2D, 56 in 3D).
+  // are: copies would only cost memory (48 bytes a particle in 2D, 64 in 3D, 8 more for c).
   const bool inPlace = !order && padding == 0;
   // Far but finite, so that r² stays finite and the padding falls outside 2h.
   constexpr double kFar = 1e30;
@@ -52,12 +52,11 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
     release(soundSpeed), release(volume);
   }
   const std::uint32_t* from = order ? order->data() : nullptr;
-  const bool copy = !inPlace;
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const size_t i = from ? from[k] : static_cast<size_t>(k);
     const double r = P.rho[i], p = P.p[i], inverseRho2 = 1.0 / (r * r);
-    if (copy) {
+    if (!inPlace) {
       for (int d = 0; d < dimension; ++d) {
         x[d][k] = px[d][i];
         if (needs.velocity) v[d][k] = pv[d][i];
