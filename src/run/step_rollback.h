@@ -9,7 +9,7 @@ namespace sph {
 
 // The state a failed step returns to, kept cheaply: a step changes only the integrated
 // fields (x, v, ρ, e) and the pressure of the owned particles in place, so those are copied
-// before it (40 to 72 bytes a particle, by dimension and energy, rather than the whole store). A
+// before it (48 to 72 bytes a particle, by dimension and energy, rather than the whole store). A
 // rebuild's reordering is applied to the copy as well; only a step that removes lost particles
 // keeps a whole copy, taken just before the removal. Derived fields (forces, dρ/dt) are not
 // restored: the next run computes them afresh.
