@@ -17,6 +17,14 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
+# MPI domain decomposition (README, Running on several ranks): on where MPI is installed; a
+# build without it runs one rank and needs no MPI at all.
+find_package(MPI COMPONENTS CXX QUIET)
+option(SPH_MPI "Build with MPI domain decomposition (mpirun -np N sph)" ${MPI_CXX_FOUND})
+if(SPH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SPH_MPI is on, but no MPI for C++ was found (apt-get install libopenmpi-dev)")
+endif()
+message(STATUS "sph: MPI domain decomposition ${SPH_MPI}")
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -90,6 +98,12 @@ set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 file(GLOB_RECURSE SPH_ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 list(REMOVE_ITEM SPH_ENGINE_SOURCES ${SPH_PAIR_LOOP_SOURCES})
+# One communicator implementation: over MPI, or the one-rank one.
+if(SPH_MPI)
+  list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/parallel/communicator_serial\\.cpp$")
+else()
+  list(FILTER SPH_ENGINE_SOURCES EXCLUDE REGEX ".*/src/parallel/communicator_mpi\\.cpp$")
+endif()
 add_library(sph_engine STATIC ${SPH_PAIR_LOOP_SOURCES} ${SPH_ENGINE_SOURCES})
 target_include_directories(sph_engine PUBLIC src)
 # Precompiled headers: most of each file's compile time is parsing the same standard, fmt and
@@ -100,6 +114,10 @@ set_source_files_properties(src/sph/force_loop.cpp ${SPH_PAIR_LOOP_SOURCES}
                             PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(sph_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
                                         PkgConfig::READLINE ${VTK_LIBRARIES})
+if(SPH_MPI)
+  target_link_libraries(sph_engine PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(sph_engine PUBLIC SPH_MPI=1)
+endif()
 
 # The commands: words -> typed parameters -> engine state; one registry lists them all.
 file(GLOB SPH_COMMAND_SOURCES CONFIGURE_DEPENDS commands/*.cpp)

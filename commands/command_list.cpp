@@ -37,6 +37,7 @@ const Registry& commandRegistry() {
              // scene set-up
              commands::unitsEntry,
              commands::dimensionEntry,
+             commands::processorsEntry,
              commands::boundaryEntry,
              commands::atomStyleEntry,
              commands::latticeEntry,

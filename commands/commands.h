@@ -41,6 +41,7 @@ Entry pairSphEntry();
 // scene set-up
 Entry unitsEntry();
 Entry dimensionEntry();
+Entry processorsEntry();
 Entry boundaryEntry();
 Entry atomStyleEntry();
 Entry latticeEntry();

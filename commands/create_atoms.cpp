@@ -7,6 +7,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -103,16 +104,34 @@ void run(Session& session, const Args& args) {
     }
   }
   Particles& P = s.particles;
-  const double total = static_cast<double>(P.owned() + points.size());
+  const Communicator& comm = world();
+  const std::int64_t before = comm.sum(static_cast<std::int64_t>(P.owned()));
+  const double total = static_cast<double>(before) + static_cast<double>(points.size());
   if (total > session.limits.maxParticles) {
     args.failWith(0, fmt::format("expected at most {} particles in all, got {} more for {:.0f}",
                                  limitText(session.limits.maxParticles), points.size(), total));
   }
   P.clearGhosts();
-  P.reserve(P.owned() + points.size());
-  std::int64_t id = P.maxId();
+  // Every rank makes the same points in the same order and keeps those of its subdomain, so
+  // that the ids are the same on any number of ranks.
+  std::int64_t id = comm.max(P.maxId());
   const double mass = s.typeMass[static_cast<size_t>(type)];
-  for (const Vec3& x : points) P.addOwned(++id, static_cast<int>(type), x, mass, 0.0);
+  if (!comm.parallel()) {
+    P.reserve(P.owned() + points.size());
+    for (const Vec3& x : points) P.addOwned(++id, static_cast<int>(type), x, mass, 0.0);
+  } else {
+    std::vector<bool> mine(points.size());
+    size_t count = 0;
+    for (size_t k = 0; k < points.size(); ++k) {
+      mine[k] = s.decomposition.rankOf(points[k], s.box) == comm.rank();
+      count += mine[k];
+    }
+    P.reserve(P.owned() + count);
+    for (size_t k = 0; k < points.size(); ++k) {
+      ++id;
+      if (mine[k]) P.addOwned(id, static_cast<int>(type), points[k], mass, 0.0);
+    }
+  }
   session.log().message(fmt::format("Created {} atoms", points.size()));
 }
 }  // namespace

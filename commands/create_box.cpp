@@ -44,6 +44,7 @@ void run(Session& session, const Args& args) {
   s.box.lo = p.lo;
   s.box.hi = p.hi;
   s.box.defined = true;
+  s.decompose();
   s.ntypes = static_cast<int>(ntypes);
   s.typeMass.assign(static_cast<size_t>(ntypes) + 1, 0.0);
   session.log().message(

@@ -2,11 +2,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -14,6 +16,21 @@ namespace sph::commands {
 namespace {
 // Gives the particles ids 1..N in the order of their old ids (LAMMPS's compress yes).
 void compressIds(Particles& P) {
+  const Communicator& comm = world();
+  if (comm.parallel()) {
+    // Every rank's ids, sorted, on every rank: a particle's new id is its old one's place.
+    std::vector<char> local(P.owned() * sizeof(std::int64_t));
+    std::memcpy(local.data(), P.id.data(), local.size());
+    const std::vector<char> gathered = comm.gather(local);
+    std::string all = comm.broadcast(std::string(gathered.begin(), gathered.end()));
+    std::vector<std::int64_t> ids(all.size() / sizeof(std::int64_t));
+    std::memcpy(ids.data(), all.data(), all.size());
+    std::sort(ids.begin(), ids.end());
+    for (size_t i = 0; i < P.owned(); ++i) {
+      P.id[i] = std::lower_bound(ids.begin(), ids.end(), P.id[i]) - ids.begin() + 1;
+    }
+    return;
+  }
   std::vector<size_t> order(P.owned());
   std::iota(order.begin(), order.end(), size_t{0});
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return P.id[a] < P.id[b]; });
@@ -45,7 +62,10 @@ void run(Session& session, const Args& args) {
   }
   P.removeOwned(remove);
   if (compress) compressIds(P);
-  session.log().message(fmt::format("Deleted {} atoms, new total = {}", count, P.owned()));
+  const Communicator& comm = world();
+  session.log().message(fmt::format("Deleted {} atoms, new total = {}",
+                                    comm.sum(static_cast<std::int64_t>(count)),
+                                    comm.sum(static_cast<std::int64_t>(P.owned()))));
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -103,7 +104,8 @@ void run(Session& session, const Args& args) {
     count += (P.groupMask[i] & *bit) != 0;
   }
   P.clearGhosts();
-  session.log().message(fmt::format("{} atoms in group {}", count, id));
+  session.log().message(
+      fmt::format("{} atoms in group {}", world().sum(static_cast<std::int64_t>(count)), id));
 }
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "io/parent_folders.h"
 #include "io/path_policy.h"
+#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -21,6 +22,9 @@ struct PrintParams {
   bool append = false;
   bool screen = true;
 };
+
+// Writes TEXT to the file (parent folders made as dumps make them).
+void writeText(const PrintParams& params);
 
 bool isKeyword(const std::string& w) {
   return w == "file" || w == "append" || w == "screen";
@@ -45,7 +49,16 @@ void run(Session& session, const Args& args) {
   }
   params.text = session.substitute(raw);
 
-  if (!params.file.empty()) {
+  // Rank 0 writes the file; a failure there is every rank's.
+  agreeOnFailure(world(), [&] {
+    if (!params.file.empty() && world().root()) writeText(params);
+  });
+  if (params.screen) session.log().toScreen(params.text);
+  session.log().toLogFile(params.text);
+}
+
+void writeText(const PrintParams& params) {
+  {
     if (const auto why = pathRefusal(params.file)) {
       throw InputError(fmt::format("print: cannot write '{}': {}", params.file, *why));
     }
@@ -62,8 +75,6 @@ void run(Session& session, const Args& args) {
     std::fprintf(f, "%s\n", params.text.c_str());
     std::fclose(f);
   }
-  if (params.screen) session.log().toScreen(params.text);
-  session.log().toLogFile(params.text);
 }
 }  // namespace
 

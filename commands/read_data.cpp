@@ -67,8 +67,10 @@ void run(Session& session, const Args& args) {
   s.ntypes = data.ntypes;
   s.typeMass = data.typeMass;
   s.particles = std::move(data.particles);
-  session.log().message(
-      fmt::format("Read {} atoms of {} types from {}", s.particles.owned(), s.ntypes, args[1]));
+  s.decompose();
+  const std::int64_t total = static_cast<std::int64_t>(s.particles.owned());
+  s.keepOwnedParticles();
+  session.log().message(fmt::format("Read {} atoms of {} types from {}", total, s.ntypes, args[1]));
 }
 }  // namespace
 

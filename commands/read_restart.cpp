@@ -7,6 +7,7 @@
 #include "app/restart_file.h"
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/scene_args.h"
 #include "core/parse_number.h"
 #include "shell/args.h"
 
@@ -53,6 +54,7 @@ std::string newestMatch(const Args& args, const std::string& pattern) {
 
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 1, "FILE");
+  requireOneRank(args);
   const std::string path =
       args[1].find('*') == std::string::npos ? args[1] : newestMatch(args, args[1]);
   const RestartSummary s = readRestartFile(session, path);

@@ -1,6 +1,7 @@
 // restart 0 | restart N FILE | restart N FILE1 FILE2
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/scene_args.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -8,6 +9,7 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 3, "N [FILE [FILE2]]");
+  requireOneRank(args);
   RestartSettings settings;
   settings.every = args.nonNegativeInteger(1, "N, write a restart file every N steps (0: never)");
   if (settings.every == 0) {

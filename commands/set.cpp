@@ -8,6 +8,7 @@
 #include "commands/commands.h"
 #include "commands/scene_args.h"
 #include "domain/mass_auto.h"
+#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -143,19 +144,22 @@ void run(Session& session, const Args& args) {
   // Every value of every particle first, against the state before the command, so that a
   // bad value changes nothing.
   std::vector<std::vector<double>> values(settings.size());
-  for (size_t k = 0; k < settings.size(); ++k) {
-    const Setting& st = settings[k];
-    values[k].reserve(picked.size());
-    for (size_t i : picked) {
-      const double v = st.value.at(session, args, i);
-      if (!valid(st.field, v, s.ntypes, s.dimension)) {
-        args.failWith(st.value.word, fmt::format("expected {}, got {} from v_{} for particle {}",
-                                                 requirement(st.field, s.ntypes), v,
-                                                 st.value.variable, s.particles.id[i]));
+  // (A bad value on one rank's particles is every rank's error.)
+  agreeOnFailure(world(), [&] {
+    for (size_t k = 0; k < settings.size(); ++k) {
+      const Setting& st = settings[k];
+      values[k].reserve(picked.size());
+      for (size_t i : picked) {
+        const double v = st.value.at(session, args, i);
+        if (!valid(st.field, v, s.ntypes, s.dimension)) {
+          args.failWith(st.value.word, fmt::format("expected {}, got {} from v_{} for particle {}",
+                                                   requirement(st.field, s.ntypes), v,
+                                                   st.value.variable, s.particles.id[i]));
+        }
+        values[k].push_back(v);
       }
-      values[k].push_back(v);
     }
-  }
+  });
   Particles& P = s.particles;
   for (size_t k = 0; k < settings.size(); ++k) {
     for (size_t n = 0; n < picked.size(); ++n) {
@@ -189,8 +193,9 @@ void run(Session& session, const Args& args) {
       note = fmt::format(" (auto: m = {} kg for rho0 = {} kg/m^3)", settings[k].value.constant,
                          settings[k].rho0);
     }
-    session.log().message(
-        fmt::format("  {} settings made for {}{}", picked.size(), settings[k].keyword, note));
+    session.log().message(fmt::format("  {} settings made for {}{}",
+                                      world().sum(static_cast<std::int64_t>(picked.size())),
+                                      settings[k].keyword, note));
   }
   P.clearGhosts();
 }

@@ -13,6 +13,7 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 2, "FILE [nocoeff]");
+  requireOneRank(args);
   if (args.size() == 3) args.choice(2, {"nocoeff"}, "nocoeff");
   requireBox(session, args);
   const System& s = session.system();

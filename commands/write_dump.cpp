@@ -5,6 +5,7 @@
 #include "commands/commands.h"
 #include "output/dump_custom.h"
 #include "output/dump_vtu.h"
+#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -19,11 +20,11 @@ void run(Session& session, const Args& args) {
   if (style == 0) {
     DumpVtu dump("write_dump", args[1], *bit, 1, parseDumpVtu(session, args, 3, false));
     dump.setLabel("write_dump");
-    dump.write(system);
+    agreeOnFailure(world(), [&] { dump.write(system); });
   } else {
     DumpCustom dump("write_dump", args[1], *bit, 1, parseDumpCustom(session, args, 3));
     dump.setLabel("write_dump");
-    dump.write(system);
+    agreeOnFailure(world(), [&] { dump.write(system); });
   }
 }
 }  // namespace

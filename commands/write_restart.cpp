@@ -14,6 +14,7 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 1, "FILE");
+  requireOneRank(args);
   requireBox(session, args);
   const std::string path = vtuStepFile(args[1], session.system().step);
   try {

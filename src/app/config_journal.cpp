@@ -12,6 +12,7 @@ RestartRole restartRole(std::string_view command) {
       // regions, groups of fixes, computes of dumps and thermo).
       {"units", RestartRole::Replayed},
       {"dimension", RestartRole::Replayed},
+      {"processors", RestartRole::Stateless},
       {"boundary", RestartRole::Replayed},
       {"atom_style", RestartRole::Replayed},
       {"lattice", RestartRole::Replayed},

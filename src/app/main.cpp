@@ -12,10 +12,32 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "io/path_policy.h"
+#include "parallel/communicator.h"
 #include "shell/interactive.h"
 #include "shell/interpreter.h"
 
+namespace {
+int runSph(int argc, char** argv);
+}
+
 int main(int argc, char** argv) {
+  sph::initParallel(argc, argv);
+  int status = 1;
+  try {
+    status = runSph(argc, argv);
+  } catch (const std::exception& e) {
+    // Not an input or run error, which every rank meets together: a bug, or memory running
+    // out on this rank alone. The other ranks may be waiting for this one, so all stop.
+    std::fprintf(stderr, "ERROR: internal error on MPI rank %d: %s\n", sph::world().rank(),
+                 e.what());
+    sph::abortParallel(70);
+  }
+  sph::finalizeParallel();
+  return status;
+}
+
+namespace {
+int runSph(int argc, char** argv) {
   using namespace sph;
   CommandLine options;
   try {
@@ -53,7 +75,15 @@ int main(int argc, char** argv) {
   // The command line's own files (-in, -log) are the invoker's choice; the script's are not.
   setFilesConfined(options.safe);
 
-  const bool terminal = isatty(STDIN_FILENO) != 0;
+  // Rank 0 reads the input for all (mpirun gives it the standard input).
+  const Communicator& comm = world();
+  const bool terminal = comm.broadcast(isatty(STDIN_FILENO) != 0 ? "1" : "0") == "1";
+  if (comm.parallel() && (options.interactive || (!options.inputFile && terminal))) {
+    session.log().error(
+        "ERROR: the interactive shell runs on one rank; on several MPI ranks give a script "
+        "with -in FILE or on standard input");
+    return 1;
+  }
   if (options.inputFile || !terminal) installScriptInterruptHandlers();
   int status = 0;
   try {
@@ -78,3 +108,4 @@ int main(int argc, char** argv) {
   session.log().flush();
   return status;
 }
+}  // namespace

@@ -10,6 +10,7 @@
 #include "core/parse_number.h"
 #include "output/compute.h"
 #include "output/thermo.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -132,6 +133,15 @@ double SessionExpressionHost::groupFunction(GroupFunction fn, const std::string&
     lo = lo.cwiseMin(P.x[i]);
     hi = hi.cwiseMax(P.x[i]);
   }
+  // Over the particles of every rank.
+  const Communicator& comm = world();
+  if (comm.parallel()) {
+    std::vector<double> sums{count, mass, ke, mx.x(), mx.y(), mx.z(), mv.x(), mv.y(), mv.z()};
+    comm.sum(sums);
+    count = sums[0], mass = sums[1], ke = sums[2];
+    mx = Vec3(sums[3], sums[4], sums[5]), mv = Vec3(sums[6], sums[7], sums[8]);
+    for (int d = 0; d < 3; ++d) lo[d] = comm.min(lo[d]), hi[d] = comm.max(hi[d]);
+  }
   const auto requireParticles = [&](const char* what) {
     if (count == 0.0)
       throw ExpressionError(fmt::format("{}({}) of an empty group", what, group), 0);
@@ -169,6 +179,11 @@ double SessionExpressionHost::reduce(ReduceOp op, const std::string& group, Part
     if (!(P.groupMask[i] & bit)) continue;
     const double value = fieldValue(P, field, i);
     sum += value, lo = std::min(lo, value), hi = std::max(hi, value), ++count;
+  }
+  const Communicator& comm = world();
+  if (comm.parallel()) {
+    sum = comm.sum(sum), lo = comm.min(lo), hi = comm.max(hi);
+    count = static_cast<size_t>(comm.sum(static_cast<std::int64_t>(count)));
   }
   if (op == ReduceOp::Sum) return sum;
   if (count == 0) throw ExpressionError(fmt::format("reduce over the empty group '{}'", group), 0);

@@ -1,5 +1,7 @@
 #include "app/system.h"
 
+#include "parallel/communicator.h"
+
 namespace sph {
 
 namespace {
@@ -11,6 +13,22 @@ T* findById(const std::vector<std::unique_ptr<T>>& list, const std::string& id) 
   return nullptr;
 }
 }  // namespace
+
+void System::decompose() {
+  const Communicator& comm = world();
+  decomposition.setup(Decomposition::chooseGrid(processors, box.length(), dimension, comm.size()),
+                      comm.rank());
+}
+
+void System::keepOwnedParticles() {
+  const Communicator& comm = world();
+  if (!comm.parallel()) return;
+  particles.clearGhosts();
+  std::vector<bool> elsewhere(particles.owned(), false);
+  for (size_t i = 0; i < particles.owned(); ++i)
+    elsewhere[i] = decomposition.rankOf(particles.x[i], box) != comm.rank();
+  particles.removeOwned(elsewhere);
+}
 
 Fix* System::findFix(const std::string& id) const {
   return findById(fixes, id);

@@ -16,6 +16,7 @@
 #include "output/compute.h"
 #include "output/dump.h"
 #include "output/thermo_settings.h"
+#include "parallel/decomposition.h"
 #include "particles/groups.h"
 #include "particles/particles.h"
 #include "run/restart_settings.h"
@@ -31,6 +32,8 @@ struct System {
   int dimension = 3;
   bool atomStyleSet = false;  // atom_style sph given
   Box box;
+  ProcessorRequest processors;  // processors Px Py Pz
+  Decomposition decomposition;  // the box cut into one subdomain per rank (decompose())
   std::optional<Lattice> lattice;
   std::map<std::string, RegionPtr> regions;
 
@@ -62,6 +65,13 @@ struct System {
     dimension = d;
     particles.setDimension(d);
   }
+
+  // Cuts the box into the processor grid for the ranks of this run (one subdomain without
+  // MPI): at create_box and read_data, once the box is known.
+  void decompose();
+  // A decomposed run: each rank drops the particles of the others' subdomains (after a
+  // command that gave every rank all of them, such as read_data).
+  void keepOwnedParticles();
 
   Fix* findFix(const std::string& id) const;
   Compute* findCompute(const std::string& id) const;

@@ -7,11 +7,19 @@
 
 #include "core/error.h"
 #include "io/path_policy.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
 namespace {
+// On several MPI ranks only rank 0 speaks: the others run the same commands and their
+// messages would repeat its own (their errors are agreed with it first, see run_agreement.h).
+bool quiet() {
+  return !world().root();
+}
+
 void writeLine(std::FILE* f, std::string_view text) {
+  if (quiet()) return;
   std::fwrite(text.data(), 1, text.size(), f);
   std::fputc('\n', f);
 }
@@ -25,9 +33,15 @@ void Log::openLogFile(const std::string& path, bool append) {
   if (const auto why = pathRefusal(path)) {
     throw InputError("log: cannot write '" + path + "': " + *why, 1);
   }
-  std::FILE* f = std::fopen(path.c_str(), append ? "a" : "w");
-  if (!f) {
-    throw InputError("log: cannot open '" + path + "' for writing: " + std::strerror(errno), 1);
+  std::FILE* f = nullptr;
+  std::string failure;
+  if (!quiet()) {
+    f = std::fopen(path.c_str(), append ? "a" : "w");
+    if (!f) failure = std::strerror(errno);
+  }
+  failure = world().broadcast(failure);
+  if (!failure.empty()) {
+    throw InputError("log: cannot open '" + path + "' for writing: " + failure, 1);
   }
   closeLogFile();
   logFile_ = f;
@@ -73,7 +87,7 @@ void Log::error(std::string_view text) {
 }
 
 bool Log::progressShown() const {
-  return screen_ && isatty(fileno(out_));
+  return !world().parallel() && screen_ && isatty(fileno(out_));
 }
 
 void Log::progress(std::string_view text) {

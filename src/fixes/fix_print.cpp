@@ -10,6 +10,7 @@
 #include "io/binary_stream.h"
 #include "io/parent_folders.h"
 #include "io/path_policy.h"
+#include "parallel/run_agreement.h"
 #include "run/run_context.h"
 
 namespace sph {
@@ -38,7 +39,10 @@ FixPrint::FixPrint(std::string id, std::string group, std::uint32_t groupBit, Fi
   if (params_.file.empty()) return;
   if (params_.title.empty()) params_.title = "# Fix print output for fix " + this->id();
   const bool append = params_.append || continueFile;
-  openFile(params_.file, append, append ? "" : params_.title, "fix print");
+  // Rank 0 writes the file; a failure there is every rank's.
+  agreeOnFailure(world(), [&] {
+    if (world().root()) openFile(params_.file, append, append ? "" : params_.title, "fix print");
+  });
 }
 
 void FixPrint::writeState(BinaryWriter& out) const {
@@ -63,7 +67,7 @@ void FixPrint::print(RunContext& context) {
   } catch (const std::exception& e) {
     throw RunError(fmt::format("fix {} print at step {}: {}", id(), step, e.what()));
   }
-  if (!params_.file.empty()) {
+  if (!params_.file.empty() && world().root()) {
     std::ofstream out(params_.file, std::ios::app);
     if (!out) {
       throw RunError(fmt::format("fix {} print at step {}: cannot write '{}': {}", id(), step,

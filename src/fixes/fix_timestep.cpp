@@ -36,13 +36,13 @@ void FixCheckTimestepSph::check(RunContext& context) {
   const TimestepLimit limit = timestepLimit(s);
   const bool acoustic = limit.acoustic <= limit.force;
   const double stable = limit.stable(1.0);
-  const size_t i = acoustic ? limit.acousticParticle : limit.forceParticle;
+  const std::int64_t particle = acoustic ? limit.acousticId : limit.forceId;
   const std::string cause =
       stable == 0.125 * limit.viscous ? fmt::format("the viscous condition h^2/(8 nu)")
       : acoustic ? fmt::format("the acoustic condition at particle {} (c + |v| = {:.6g} m/s)",
-                               s.particles.id[i], s.pair->h / limit.acoustic)
-                 : fmt::format("the force condition at particle {} (|a| = {:.6g} m/s^2)",
-                               s.particles.id[i], s.pair->h / (limit.force * limit.force));
+                               particle, s.pair->h / limit.acoustic)
+                 : fmt::format("the force condition at particle {} (|a| = {:.6g} m/s^2)", particle,
+                               s.pair->h / (limit.force * limit.force));
   if (s.dt > stable) {
     throw RunError(
         fmt::format("step {}: time step {:.6g} s is above the stability limit "

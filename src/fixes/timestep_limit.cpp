@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -19,9 +22,21 @@ TimestepLimit timestepLimit(const System& system) {
   double maxSignal = 0.0, maxAcceleration = 0.0;
   for (std::size_t i = 0; i < P.owned(); ++i) {
     const double signal = std::max(P.soundSpeed[i], cab) + P.v[i].norm();
-    if (signal > maxSignal) maxSignal = signal, limit.acousticParticle = i;
+    if (signal > maxSignal) maxSignal = signal, limit.acousticId = P.id[i];
     const double a = P.f[i].norm() / P.mass[i];
-    if (a > maxAcceleration) maxAcceleration = a, limit.forceParticle = i;
+    if (a > maxAcceleration) maxAcceleration = a, limit.forceId = P.id[i];
+  }
+  const Communicator& comm = world();
+  if (comm.parallel()) {
+    // The largest over all ranks, and the particle of the lowest rank that has it.
+    const auto global = [&](double& local, std::int64_t& id) {
+      const double largest = comm.max(local);
+      const int from = comm.firstWith(local == largest);
+      id = std::stoll(comm.broadcast(std::to_string(id), from));
+      local = largest;
+    };
+    global(maxSignal, limit.acousticId);
+    global(maxAcceleration, limit.forceId);
   }
   if (maxSignal > 0.0) limit.acoustic = pair.h / maxSignal;
   if (maxAcceleration > 0.0) limit.force = std::sqrt(pair.h / maxAcceleration);

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 
 #include "app/system.h"
 
@@ -12,11 +13,12 @@ namespace sph {
 // Each with the particle that sets it, for messages.
 struct TimestepLimit {
   double acoustic = 0.0, force = 0.0, viscous = 0.0;
-  std::size_t acousticParticle = 0, forceParticle = 0;
+  std::int64_t acousticId = 0, forceId = 0;  // the particles that set them
   // The smallest of the three, scaled: acoustic and force by cfl, viscous by 0.125.
   double stable(double cfl) const;
 };
 
+// Over the particles of every rank (collective).
 TimestepLimit timestepLimit(const System& system);
 
 }  // namespace sph

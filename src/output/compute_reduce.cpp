@@ -7,6 +7,7 @@
 
 #include "app/system.h"
 #include "core/error.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -48,6 +49,11 @@ double ComputeReduce::scalar(const System& system) const {
   for (size_t i = 0; i < P.owned(); ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
     sum += values[i], lo = std::min(lo, values[i]), hi = std::max(hi, values[i]), ++count;
+  }
+  const Communicator& comm = world();  // over the particles of every rank
+  if (comm.parallel()) {
+    sum = comm.sum(sum), lo = comm.min(lo), hi = comm.max(hi);
+    count = static_cast<size_t>(comm.sum(static_cast<std::int64_t>(count)));
   }
   if (count == 0) return 0.0;
   switch (params_.mode) {

@@ -6,6 +6,7 @@
 
 #include "app/system.h"
 #include "core/error.h"
+#include "parallel/communicator.h"
 #include "sph/kernels.h"
 
 namespace sph {
@@ -43,6 +44,8 @@ double ComputeSphProbe::scalar(const System& system) const {
       weighted += w * params_.field->get(P, b, 0);
       sum += w;
     }
+    // Each particle is owned by one rank: the sums over all ranks' owned particles.
+    weighted = world().sum(weighted), sum = world().sum(sum);
     return sum > 0.0 ? weighted / sum : 0.0;
   });
 }

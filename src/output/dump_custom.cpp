@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "io/binary_stream.h"
 #include "output/vtu_writer.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -45,22 +46,32 @@ std::string dumpCustomSnapshot(const System& system, std::uint32_t groupBit,
   std::vector<std::vector<double>> columns;
   for (const OutputField& f : fields) columns.push_back(outputValues(system, f));
 
+  std::string rows;
+  for (size_t i : selected) {
+    for (size_t k = 0; k < fields.size(); ++k) {
+      rows += (k ? " " : "") + valueText(columns[k][i], fields[k].integer());
+    }
+    rows += "\n";
+  }
+  // On several MPI ranks rank 0 writes the rows of all, in rank order.
+  const Communicator& comm = world();
+  const std::int64_t count = comm.sum(static_cast<std::int64_t>(selected.size()));
+  if (comm.parallel()) {
+    const std::vector<char> all = comm.gather(std::vector<char>(rows.begin(), rows.end()));
+    rows.assign(all.begin(), all.end());
+    if (!comm.root()) return "";
+  }
+
   const Box& box = system.box;
   std::string out =
-      fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n", system.step, selected.size());
+      fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n", system.step, count);
   out += fmt::format("ITEM: BOX BOUNDS {} {} {}\n", boundaryLetters(box.boundary[0]),
                      boundaryLetters(box.boundary[1]), boundaryLetters(box.boundary[2]));
   for (int d = 0; d < 3; ++d) out += fmt::format("{:<1.16e} {:<1.16e}\n", box.lo[d], box.hi[d]);
   out += "ITEM: ATOMS";
   for (const OutputField& f : fields) out += " " + f.name;
   out += "\n";
-  for (size_t i : selected) {
-    for (size_t k = 0; k < fields.size(); ++k) {
-      out += (k ? " " : "") + valueText(columns[k][i], fields[k].integer());
-    }
-    out += "\n";
-  }
-  return out;
+  return out + rows;
 }
 
 DumpCustom::DumpCustom(std::string id, std::string group, std::uint32_t groupBit, int every,
@@ -88,7 +99,9 @@ void DumpCustom::write(const System& system) {
   try {
     const std::string text = dumpCustomSnapshot(system, groupBit(), params_.fields);
     // A file per step is replaced whole; one file for all steps grows by whole frames.
-    if (perStep || !written_) {
+    if (!world().root()) {
+      // rank 0 writes
+    } else if (perStep || !written_) {
       writeFileAtomically(file, text);
     } else {
       appendToFile(file, text);

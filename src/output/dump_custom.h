@@ -19,7 +19,8 @@ struct DumpCustomParams {
 //   ITEM: TIMESTEP / step / ITEM: NUMBER OF ATOMS / n / ITEM: BOX BOUNDS xx yy zz /
 //   lo hi (three lines, %-1.16e) / ITEM: ATOMS FIELDS... / one line per particle
 // with the boundary letters pp, ff or ss per direction; integers as integers, reals as the
-// shortest text that reads back exactly.
+// shortest text that reads back exactly. On several MPI ranks (collective): every rank's
+// particles, in rank order, on rank 0, and "" on the others.
 std::string dumpCustomSnapshot(const System& system, std::uint32_t groupBit,
                                const std::vector<OutputField>& fields);
 

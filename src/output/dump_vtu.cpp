@@ -5,6 +5,7 @@
 #include "app/system.h"
 #include "core/error.h"
 #include "io/binary_stream.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -76,8 +77,18 @@ VtuSnapshot vtuSnapshot(const System& system, std::uint32_t groupBit,
 void DumpVtu::write(const System& system) {
   try {
     const std::string file = vtuStepFile(params_.file, system.step);
-    writeVtu(file, vtuSnapshot(system, groupBit(), fields_));
-    if (collection_) collection_->add(file, system.time);
+    const Communicator& comm = world();
+    if (!comm.parallel()) {
+      writeVtu(file, vtuSnapshot(system, groupBit(), fields_));
+      if (collection_) collection_->add(file, system.time);
+      return;
+    }
+    const VtuSnapshot snapshot = vtuSnapshot(system, groupBit(), fields_);
+    writeVtu(vtuPieceFile(file, comm.rank()), snapshot);
+    if (comm.root()) {
+      writePvtu(file, snapshot, comm.size());
+      if (collection_) collection_->add(pvtuFile(file), system.time);
+    }
   } catch (const RunError& e) {
     throw RunError(fmt::format("{}: {}", label_, e.what()));
   }

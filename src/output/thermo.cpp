@@ -11,6 +11,7 @@
 #include "app/system.h"
 #include "core/error.h"
 #include "core/expression.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -19,16 +20,18 @@ const std::vector<std::string_view> kKeywords = {"step",   "time",   "dt",   "at
                                                  "rhomin", "rhomax", "pmin", "pmax",  "vmax",
                                                  "neigh",  "cpu",    "tps"};
 
-// Minimum and maximum of a per-particle quantity over the owned particles (0, 0 if none).
+// Minimum and maximum of a per-particle quantity over the owned particles of all ranks (0, 0
+// if none).
 template <typename F>
 std::pair<double, double> range(const Particles& P, F&& value) {
-  if (P.owned() == 0) return {0.0, 0.0};
+  const Communicator& comm = world();
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (size_t i = 0; i < P.owned(); ++i) {
     const double v = value(i);
     lo = std::min(lo, v), hi = std::max(hi, v);
   }
-  return {lo, hi};
+  if (comm.sum(static_cast<std::int64_t>(P.owned())) == 0) return {0.0, 0.0};
+  return {comm.min(lo), comm.max(hi)};
 }
 
 // Where the one conversion of a valid format is (the conversion character's index).
@@ -126,11 +129,12 @@ std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
   if (name == "step") return static_cast<double>(system.step);
   if (name == "time") return system.time;
   if (name == "dt") return system.dt;
-  if (name == "atoms") return static_cast<double>(P.owned());
+  if (name == "atoms")
+    return static_cast<double>(world().sum(static_cast<std::int64_t>(P.owned())));
   if (name == "ke") {
     double ke = 0.0;
     for (size_t i = 0; i < P.owned(); ++i) ke += 0.5 * P.mass[i] * P.v[i].squaredNorm();
-    return ke;
+    return world().sum(ke);
   }
   if (name == "rhomin") return range(P, [&](size_t i) { return P.rho[i]; }).first;
   if (name == "rhomax") return range(P, [&](size_t i) { return P.rho[i]; }).second;

@@ -148,6 +148,51 @@ void writeVtu(const std::string& path, const VtuSnapshot& snapshot) {
   writeFileAtomically(path, writer->GetOutputString());
 }
 
+namespace {
+std::string withoutVtu(const std::string& file) {
+  const std::string extension = ".vtu";
+  if (file.size() > extension.size() &&
+      file.compare(file.size() - extension.size(), extension.size(), extension) == 0) {
+    return file.substr(0, file.size() - extension.size());
+  }
+  return file;
+}
+}  // namespace
+
+std::string vtuPieceFile(const std::string& file, int rank) {
+  return fmt::format("{}_p{}.vtu", withoutVtu(file), rank);
+}
+
+std::string pvtuFile(const std::string& file) {
+  return withoutVtu(file) + ".pvtu";
+}
+
+void writePvtu(const std::string& file, const VtuSnapshot& snapshot, int pieces) {
+  // The layout of vtkXMLPUnstructuredGridWriter's files (VTK's XML formats document), with
+  // the types writeVtu gives each array.
+  std::string out =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n"
+      "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+      "    <PPointData>\n";
+  for (const VtuArray& a : snapshot.arrays) {
+    out += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n",
+                       a.integer ? "Int64" : "Float64", xmlEscape(a.name), a.components);
+  }
+  out +=
+      "    </PPointData>\n"
+      "    <PPoints>\n"
+      "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+      "    </PPoints>\n";
+  for (int r = 0; r < pieces; ++r) {
+    const std::string piece = fs::path(vtuPieceFile(file, r)).filename().string();
+    out += fmt::format("    <Piece Source=\"{}\"/>\n", xmlEscape(piece));
+  }
+  out += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  writeFileAtomically(pvtuFile(file), out);
+}
+
 std::string vtuStepFile(const std::string& pattern, std::int64_t step) {
   const size_t star = pattern.find('*');
   if (star == std::string::npos) return pattern;

@@ -29,6 +29,14 @@ struct VtuSnapshot {
 // half-written file. Throws RunError "cannot write 'PATH': REASON".
 void writeVtu(const std::string& path, const VtuSnapshot& snapshot);
 
+// A decomposed run's VTU snapshot: each rank writes its own particles as one piece,
+// FILE_pRANK.vtu beside FILE (FILE's ".vtu" dropped), and rank 0 writes FILE's .pvtu, which
+// lists the pieces and the arrays they hold (`snapshot`'s, any rank's: all have the same
+// arrays), for ParaView to read as one data set.
+std::string vtuPieceFile(const std::string& file, int rank);
+std::string pvtuFile(const std::string& file);
+void writePvtu(const std::string& file, const VtuSnapshot& snapshot, int pieces);
+
 // The file a VTU pattern gives at `step`: the first '*' replaced by the step number
 // ("out/col_*.vtu" -> "out/col_100.vtu"); a pattern without '*' is returned unchanged.
 std::string vtuStepFile(const std::string& pattern, std::int64_t step);

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "parallel/domain_exchange.h"
+
 namespace sph {
 
 namespace {
@@ -84,6 +86,17 @@ void Particles::clearGhosts() {
   resizeAll(owned_);
   ghostSource.clear();
   ghostShift.clear();
+  halo.clear();
+}
+
+void Particles::appendOwned(size_t n) {
+  clearGhosts();
+  resizeAll(owned_ + n);
+  owned_ += n;
+}
+
+void Particles::addGhosts(size_t n) {
+  resizeAll(size() + n);
 }
 
 void Particles::addGhost(std::uint32_t source, const Vec3& shift) {
@@ -96,6 +109,10 @@ void Particles::addGhost(std::uint32_t source, const Vec3& shift) {
 }
 
 void Particles::refreshGhosts() {
+  if (!halo.empty()) {
+    refreshHalo(*this, world());
+    return;
+  }
   for (size_t k = 0; k < ghostSource.size(); ++k) {
     const size_t g = owned_ + k, s = ghostSource[k];
     x[g] = x[s] + ghostShift[k];

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "parallel/halo_plan.h"
 #include "particles/vector_field.h"
 
 namespace sph {
@@ -27,9 +28,11 @@ class Particles {
   // Integrator scratch: the half-step state of the kick-drift-kick scheme (owned).
   VectorField vHalf;
   std::vector<double> rhoHalf, eHalf;
-  // Ghost bookkeeping, one entry per ghost.
+  // Ghost bookkeeping: in a serial run one entry per ghost; in a decomposed run (more than
+  // one MPI rank) the halo's swaps instead, and no entries.
   std::vector<std::uint32_t> ghostSource;
   std::vector<Vec3> ghostShift;
+  HaloPlan halo;
 
   int dimension() const { return x.dimension(); }
   // 2 or 3. From 3 to 2 only where every z (of x, v, f, vHalf) is 0: a logic error otherwise.
@@ -52,7 +55,10 @@ class Particles {
   // Drops all ghosts, then appends copies of owned particles shifted by `shift`.
   void clearGhosts();
   void addGhost(std::uint32_t source, const Vec3& shift);
-  // Copies the state of each ghost's source into it (positions shifted).
+  // Appends n ghosts, every field zero, for the halo exchange to fill.
+  void addGhosts(size_t n);
+  // Copies the state of each ghost's source into it (positions shifted); in a decomposed
+  // run that is the halo exchange, and every rank must call it.
   void refreshGhosts();
   // The largest id in use (0 when empty).
   std::int64_t maxId() const;
@@ -60,6 +66,8 @@ class Particles {
   // Makes the store n owned particles and no ghosts, every field resized (new entries
   // zero): for readers (restart files) that then fill every field.
   void resizeOwned(size_t n);
+  // Drops the ghosts and appends n owned particles, every field zero (for migration to fill).
+  void appendOwned(size_t n);
 
   // Calls f(array) for every per-particle array (each component of a vector field is one),
   // owned and ghosts, ghost bookkeeping excepted, so that no field is forgotten (reordering,

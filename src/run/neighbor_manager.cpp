@@ -1,10 +1,15 @@
 #include "run/neighbor_manager.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
+#include "core/error.h"
 #include "neighbor/cell_grid.h"
 #include "neighbor/periodic_ghosts.h"
+#include "parallel/domain_exchange.h"
 #include "run/run_state_digest.h"
 
 namespace sph {
@@ -15,14 +20,32 @@ namespace {
 void shrinkWrap(System& system) {
   Box& box = system.box;
   const Particles& P = system.particles;
+  const Communicator& comm = world();
+  const bool none = comm.sum(static_cast<std::int64_t>(P.owned())) == 0;
   for (int d = 0; d < system.dimension; ++d) {
-    if (box.boundary[d] != BoundaryKind::Shrink || P.owned() == 0) continue;
-    double lo = P.x[0][d], hi = lo;
-    for (size_t i = 1; i < P.owned(); ++i)
+    if (box.boundary[d] != BoundaryKind::Shrink || none) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (size_t i = 0; i < P.owned(); ++i)
       lo = std::min(lo, P.x[i][d]), hi = std::max(hi, P.x[i][d]);
+    lo = comm.min(lo), hi = comm.max(hi);
     const double margin = 1e-9 * std::max(1.0, hi - lo);
     box.lo[d] = lo - margin;
     box.hi[d] = hi + margin;
+  }
+}
+// The halo reaches one subdomain over: each must be at least the cutoff wide where it has a
+// neighbour (the same test on every rank, which all know the grid).
+void checkSubdomains(const System& system, double cutoff) {
+  const Decomposition& D = system.decomposition;
+  for (int d = 0; d < system.dimension; ++d) {
+    if (D.grid()[d] == 1) continue;
+    const double width = D.narrowest(system.box, d);
+    if (width < cutoff) {
+      throw RunError(fmt::format(
+          "run: at step {}: the {} subdomains along {} are as narrow as {:.6g} m, less than the "
+          "cutoff 2h + skin = {:.6g} m; use fewer ranks along {} (processors)",
+          system.step, D.grid()[d], "xyz"[d], width, cutoff, "xyz"[d]));
+    }
   }
 }
 }  // namespace
@@ -30,9 +53,10 @@ void shrinkWrap(System& system) {
 bool NeighborManager::start(System& system) {
   NeighborBuildRecord& record = system.lastBuild;
   Particles& P = system.particles;
-  const bool continues = record.stateDigest != 0 && record.cutoff == support_ + skin_ &&
-                         record.positions.size() == P.owned() &&
-                         record.stateDigest == runStateDigest(system);
+  // On several ranks every one must continue, or none.
+  const bool continues = !world().any(
+      !(record.stateDigest != 0 && record.cutoff == support_ + skin_ &&
+        record.positions.size() == P.owned() && record.stateDigest == runStateDigest(system)));
   if (!continues) {
     rebuild(system);
     return false;
@@ -65,16 +89,25 @@ void NeighborManager::finish(System& system, bool valid) const {
 void NeighborManager::rebuild(System& system) {
   Particles& P = system.particles;
   const double cutoff = support_ + skin_;
+  const Communicator& comm = world();
   P.clearGhosts();
   wrapPeriodic(P, system.box, system.dimension);
   shrinkWrap(system);
+  if (comm.parallel()) {
+    checkSubdomains(system, cutoff);
+    migrateParticles(P, system.decomposition, system.box, comm);
+  }
   // Reorder owned particles as the runs sort them, so that neighbours are close in memory
   // and, without ghosts, the pair loop's arrays are in particle order.
   CellGrid grid;
   grid.build(P.x, P.owned(), system.dimension, NeighborRanges::cellSize(system.dimension, cutoff));
   lastPermutation_ = grid.order();
   P.permuteOwned(lastPermutation_);
-  createPeriodicGhosts(P, system.box, system.dimension, cutoff);
+  if (comm.parallel()) {
+    createHaloGhosts(P, system.decomposition, system.box, system.dimension, cutoff, comm);
+  } else {
+    createPeriodicGhosts(P, system.box, system.dimension, cutoff);
+  }
   ranges_.build(P, system.dimension, cutoff);
   if (needList_) list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
   NeighborBuildRecord& record = system.lastBuild;
@@ -107,11 +140,13 @@ bool NeighborManager::due(const System& system) const {
     for (int d = 0; d < dimension; ++d) moved2 += (x[d][i] - b[d][i]) * (x[d][i] - b[d][i]);
     largest = std::max(largest, moved2);
   }
-  return largest > limit2;
+  return world().max(largest) > limit2;
 }
 
-bool NeighborManager::update(System& system, bool force) {
+bool NeighborManager::update(System& system, bool force,
+                             const std::function<void()>& beforeRebuild) {
   if (force || due(system)) {
+    if (beforeRebuild) beforeRebuild();
     rebuild(system);
     return true;
   }

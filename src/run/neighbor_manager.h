@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "app/system.h"
@@ -34,7 +35,8 @@ class NeighborManager {
   // at an interrupt between steps), or, with valid false, that it must not be continued.
   void finish(System& system, bool valid) const;
   // Rebuilds when due, otherwise refreshes the ghosts; returns true on a rebuild.
-  bool update(System& system, bool force);
+  // beforeRebuild, if given, is called just before one.
+  bool update(System& system, bool force, const std::function<void()>& beforeRebuild = {});
   bool hasList() const { return needList_; }
   bool pairsUseList() const { return pairsUseList_; }
   const NeighborList& list() const { return list_; }  // empty unless hasList()

@@ -11,6 +11,8 @@
 #include "core/interrupt.h"
 #include "output/thermo.h"
 #include "output/vtu_writer.h"
+#include "parallel/communicator.h"
+#include "parallel/run_agreement.h"
 #include "run/neighbor_manager.h"
 #include "run/run_checks.h"
 #include "run/run_context.h"
@@ -62,7 +64,7 @@ class Runner {
 
 void Runner::setup() {
   for (const auto& fix : system_.fixes) fix->contribute(config_);
-  checkReadyToRun(system_, config_);
+  agreeOnFailure(world(), [&] { checkReadyToRun(system_, config_); });
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
   // Runs hold every pair within the cutoff; only the list can leave out type pairs.
@@ -78,8 +80,9 @@ void Runner::setup() {
 // Density updates, equations of state, the pair loop and the post-force fixes.
 void Runner::computeForces(RunContext& context) {
   Particles& P = system_.particles;
-  for (const auto& fix : system_.fixes) fix->updateDensity(context);
-  for (const auto& fix : system_.fixes) fix->preForce(context);
+  const Communicator& comm = world();
+  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
+  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->preForce(context); });
   P.refreshGhosts();
   if (neighbors_.pairsUseList()) {
     computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
@@ -88,29 +91,45 @@ void Runner::computeForces(RunContext& context) {
     computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
                       pairArrays_);
   }
-  for (const auto& fix : system_.fixes) fix->postForce(context);
+  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->postForce(context); });
 }
 
+// On several MPI ranks each check and fix hook that may fail in one subdomain is agreed on
+// (agreeOnFailure), so that every rank leaves a failing step at the same point.
 void Runner::step(RunContext& context) {
+  const Communicator& comm = world();
   rollback_.save(system_.particles, config_.energy);
-  for (const auto& fix : system_.fixes) fix->initialIntegrate(context);
+  for (const auto& fix : system_.fixes) {
+    agreeOnFailure(comm, [&] { fix->initialIntegrate(context); });
+  }
   system_.time += system_.dt;
   ++system_.step;
   // Positions change only in initialIntegrate: check them before they are binned.
-  checkFinite(system_, config_.energy);
-  const bool lost =
-      removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
-  if (neighbors_.update(system_, lost)) rollback_.permute(neighbors_.lastPermutation());
+  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
+  bool lost = false;
+  agreeOnFailure(comm, [&] {
+    lost = removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
+  });
+  // A rebuild on several ranks hands particles between them, which the reordering of the
+  // saved state cannot follow: the whole store is saved instead.
+  const auto beforeRebuild = [&] {
+    if (comm.parallel()) rollback_.saveWhole(system_.particles);
+  };
+  if (neighbors_.update(system_, comm.any(lost), beforeRebuild)) {
+    rollback_.permute(neighbors_.lastPermutation());
+  }
   computeForces(context);
-  for (const auto& fix : system_.fixes) fix->finalIntegrate(context);
-  checkFinite(system_, config_.energy);
-  for (const auto& fix : system_.fixes) fix->endOfStep(context);
+  for (const auto& fix : system_.fixes) {
+    agreeOnFailure(comm, [&] { fix->finalIntegrate(context); });
+  }
+  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
+  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->endOfStep(context); });
 }
 
 void Runner::writeDumps() {
   for (const auto& dump : system_.dumps) {
     if (system_.step % dump->every() != 0 || dump->lastWrittenStep == system_.step) continue;
-    dump->write(system_);
+    agreeOnFailure(world(), [&] { dump->write(system_); });
     dump->lastWrittenStep = system_.step;
   }
 }
@@ -135,7 +154,7 @@ void Runner::writeRestartIfDue() {
 void Runner::output(bool force) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.cpuSeconds = seconds;
-  stats_.neighborPairs = neighbors_.candidatePairs();
+  stats_.neighborPairs = world().sum(neighbors_.candidatePairs());
   const int every = system_.thermo.every;
   if ((force || (every > 0 && system_.step % every == 0)) && lastThermoStep_ != system_.step) {
     session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
@@ -170,12 +189,19 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   Log& log = session_.log();
   ExpressionHost& host = session_.expressionHost();
   if (firstChunk) {
+    const Communicator& comm = world();
+    const Decomposition& D = system_.decomposition;
     log.message(fmt::format(
         "Setting up run: {} particles ({} ghosts), {} candidate neighbour pairs, cutoff {:.6g} m "
-        "(skin {:.6g} m), {} OpenMP threads{}",
-        system_.particles.owned(), system_.particles.ghosts(),
-        static_cast<std::uint64_t>(neighbors_.candidatePairs()), neighbors_.ranges().cutoff(),
-        neighbors_.skin(), omp_get_max_threads(),
+        "(skin {:.6g} m), {}{} OpenMP threads{}",
+        comm.sum(static_cast<std::int64_t>(system_.particles.owned())),
+        comm.sum(static_cast<std::int64_t>(system_.particles.ghosts())),
+        static_cast<std::uint64_t>(comm.sum(neighbors_.candidatePairs())),
+        neighbors_.ranges().cutoff(), neighbors_.skin(),
+        comm.parallel() ? fmt::format("{} MPI ranks ({} x {} x {}) of ", comm.size(), D.grid()[0],
+                                      D.grid()[1], D.grid()[2])
+                        : "",
+        omp_get_max_threads(),
         continuation_ ? "; continues the last run (its neighbours and forces)" : ""));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
@@ -216,15 +242,17 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   if (!footer.empty()) log.message(footer);
   const double seconds = std::chrono::duration<double>(Clock::now() - totals.start).count();
   const double done = static_cast<double>(system_.step - totals.startStep);
-  const double particles = static_cast<double>(system_.particles.owned());
+  const std::int64_t total = world().sum(static_cast<std::int64_t>(system_.particles.owned()));
+  const double particles = static_cast<double>(total);
   log.message(fmt::format(
       "Loop time of {:.4g} s for {} steps with {} particles: {:.4g} steps/s, {:.4g} "
       "particle-steps/s; {} neighbour list builds; simulated {:.6g} s to t = {:.6g} s",
-      seconds, system_.step - totals.startStep, system_.particles.owned(),
-      seconds > 0 ? done / seconds : 0.0, seconds > 0 ? done * particles / seconds : 0.0,
-      totals.builds, system_.time - totals.startTime, system_.time));
-  if (system_.lostParticles > 0) {
-    log.message(fmt::format("Lost particles so far: {}", system_.lostParticles));
+      seconds, system_.step - totals.startStep, total, seconds > 0 ? done / seconds : 0.0,
+      seconds > 0 ? done * particles / seconds : 0.0, totals.builds,
+      system_.time - totals.startTime, system_.time));
+  const std::int64_t lost = world().sum(system_.lostParticles);
+  if (lost > 0) {
+    log.message(fmt::format("Lost particles so far: {}", lost));
   }
 }
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "parallel/communicator.h"
 
 namespace sph {
 
@@ -23,7 +24,8 @@ double listCutoff(const System& system) {
 void checkReadyToRun(const System& system, const PhysicsConfig& config) {
   const auto fail = [](const std::string& message) { throw InputError("run: " + message, 0); };
   if (!system.box.defined) fail("no simulation box yet; use create_box or read_data first");
-  if (system.particles.owned() == 0) fail("no particles; use create_atoms or read_data first");
+  if (world().sum(static_cast<std::int64_t>(system.particles.owned())) == 0)
+    fail("no particles; use create_atoms or read_data first");
   if (!system.pair) fail("no pair style; use pair_style sph ... first");
   if (system.interacts.empty()) fail("no pair coefficients; use pair_coeff * * after pair_style");
   const PairSphParams& pair = *system.pair;

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "io/path_policy.h"
+#include "parallel/communicator.h"
 #include "shell/args.h"
 #include "shell/text_check.h"
 #include "shell/words.h"
@@ -30,7 +31,15 @@ struct Interpreter::Source {
   std::optional<std::string> readPhysicalLine() {
     if (next < lines.size()) return lines[next++];
     std::string line;
-    if (!in || !std::getline(*in, line)) return std::nullopt;
+    // On several MPI ranks rank 0 reads every input and hands each line to the others (only
+    // it has the script's standard input), so that all run the same commands.
+    bool read = world().root() && in && std::getline(*in, line);
+    if (world().parallel()) {
+      const std::string message = world().broadcast(read ? "1" + line : "0");
+      read = message[0] == '1';
+      line = message.substr(1);
+    }
+    if (!read) return std::nullopt;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     lines.push_back(line);
     return lines[next++];
@@ -67,10 +76,16 @@ std::unique_ptr<Interpreter::Source> Interpreter::openFile(const std::string& pa
   if (const auto why = pathRefusal(path); why && command != "-in") {
     throw InputError(fmt::format("{}: cannot read '{}': {}", command, path, *why), 1);
   }
-  auto file = std::make_unique<std::ifstream>(path);
-  if (!*file) {
-    throw InputError(
-        fmt::format("{}: cannot open input file '{}': {}", command, path, std::strerror(errno)), 1);
+  // Only rank 0 reads input files (readPhysicalLine); it tells the others whether it could.
+  std::unique_ptr<std::ifstream> file;
+  std::string failure;
+  if (world().root()) {
+    file = std::make_unique<std::ifstream>(path);
+    if (!*file) failure = std::strerror(errno);
+  }
+  failure = world().broadcast(failure);
+  if (!failure.empty()) {
+    throw InputError(fmt::format("{}: cannot open input file '{}': {}", command, path, failure), 1);
   }
   auto source = std::make_unique<Source>();
   source->name = path;

@@ -161,6 +161,8 @@ std::vector<std::string> failingLines() {
       "neigh_modify every 0",
       "neighbor -0.001 bin",
       "dimension 4",
+      "processors 0 * *",
+      "processors 2 2 2",
       "lattice sq -1",
       "pair_style sph wendland 0.0013 artVisc -0.1 0 20 1e-8",
       "run 1e30",
@@ -185,6 +187,7 @@ std::vector<std::string> failingLines() {
       // out of order
       "create_box 1 box",
       "dimension 3",
+      "processors * * *",
       "boundary p p p",
       "read_data " + badData,
       // files: missing, unreadable, recursive, not text, not writable

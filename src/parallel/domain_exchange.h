@@ -1,0 +1,31 @@
+#pragma once
+#include "domain/box.h"
+#include "parallel/communicator.h"
+#include "parallel/decomposition.h"
+#include "particles/particles.h"
+
+namespace sph {
+
+// The particle traffic of a decomposed run, at each neighbour-list rebuild: migration hands
+// every owned particle to the rank whose subdomain holds it; the halo gives each rank ghost
+// copies of the particles of other subdomains (and periodic images) within the cutoff of its
+// own, on the same owned + ghost store as serial periodic images.
+
+// Sends each owned particle outside this rank's subdomain to the rank that owns its
+// position (all of its fields), and appends the ones other ranks send here. Drops ghosts
+// first. Particles that stay keep their order.
+void migrateParticles(Particles& particles, const Decomposition& decomposition, const Box& box,
+                      const Communicator& comm);
+
+// Replaces the ghosts with the halo of width `cutoff`: one pair of swaps per direction,
+// recorded in particles.halo so that refreshHalo can replay them. Requires every subdomain to
+// be at least `cutoff` wide where it has a neighbour (the caller checks).
+void createHaloGhosts(Particles& particles, const Decomposition& decomposition, const Box& box,
+                      int dimension, double cutoff, const Communicator& comm);
+
+// Copies the current state of every ghost's source into it (Particles::refreshGhosts for a
+// halo): position (shifted), velocity, mass, density, energy, pressure, sound speed, type and
+// groups.
+void refreshHalo(Particles& particles, const Communicator& comm);
+
+}  // namespace sph

@@ -1,0 +1,148 @@
+// A decomposed run reproduces the serial one: the dam break, a periodic Taylor-Green box and
+// the shock tube on 1, 2 and 4 MPI ranks (mpirun --oversubscribe on a small machine), their
+// final states compared particle by particle (by id).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "shell/run_binary.h"
+
+#ifdef SPH_MPI
+namespace {
+using sphtest::RunOptions;
+using sphtest::TempDir;
+
+// Particle id -> the dump's columns (all but id), from a dump custom file's last frame.
+struct DumpState {
+  std::vector<std::string> columns;
+  std::map<long long, std::vector<double>> particles;
+};
+
+DumpState readDump(const std::string& text) {
+  DumpState state;
+  std::istringstream in(text);
+  std::string line;
+  size_t remaining = 0;
+  while (std::getline(in, line)) {
+    if (line == "ITEM: NUMBER OF ATOMS") {
+      std::getline(in, line);
+      remaining = std::stoul(line);
+      state.particles.clear();
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream header(line.substr(11));
+      state.columns.clear();
+      for (std::string c; header >> c;) state.columns.push_back(c);
+      REQUIRE(state.columns.at(0) == "id");
+      for (size_t k = 0; k < remaining && std::getline(in, line); ++k) {
+        std::istringstream row(line);
+        long long id = 0;
+        row >> id;
+        std::vector<double> values(state.columns.size() - 1);
+        for (double& v : values) row >> v;
+        REQUIRE(state.particles.emplace(id, values).second);
+      }
+    }
+  }
+  return state;
+}
+
+// The components of a vector share one scale: a 1D flow's vy is round-off, and compared with
+// itself it would differ by 100 %.
+std::string family(const std::string& column) {
+  if (column == "x" || column == "y" || column == "z") return "x";
+  if (column == "vx" || column == "vy" || column == "vz") return "v";
+  return column;
+}
+
+// The largest difference of each column between two states, relative to the largest
+// magnitude of that column (of any component of its vector) in `reference`.
+std::map<std::string, double> relativeDifferences(const DumpState& reference,
+                                                  const DumpState& other) {
+  REQUIRE(other.columns == reference.columns);
+  REQUIRE(other.particles.size() == reference.particles.size());
+  std::map<std::string, double> scale, largest;
+  for (size_t c = 1; c < reference.columns.size(); ++c) {
+    const std::string& name = reference.columns[c];
+    for (const auto& [id, values] : reference.particles) {
+      const auto it = other.particles.find(id);
+      REQUIRE(it != other.particles.end());
+      scale[family(name)] = std::max(scale[family(name)], std::abs(values[c - 1]));
+      largest[name] = std::max(largest[name], std::abs(values[c - 1] - it->second[c - 1]));
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [name, difference] : largest) {
+    const double s = scale[family(name)];
+    out[name] = s > 0.0 ? difference / s : difference;
+  }
+  return out;
+}
+
+sphtest::RunResult runRanks(int ranks, const std::vector<std::string>& sphArgs,
+                            const std::string& dir) {
+  RunOptions options;
+  options.dir = dir;
+  options.timeoutSeconds = 240.0;
+  // Containers run as root; OpenMPI refuses that unless told.
+  options.env = {{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
+                 {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
+                 {"OMP_NUM_THREADS", "1"}};
+  if (ranks == 0) return sphtest::runProgram(sphtest::sphBinary(), sphArgs, options);
+  std::vector<std::string> args{"--oversubscribe", "-np", std::to_string(ranks),
+                                sphtest::sphBinary()};
+  args.insert(args.end(), sphArgs.begin(), sphArgs.end());
+  return sphtest::runProgram("mpirun", args, options);
+}
+
+// Runs `script` (which ends by writing final.dump in the folder) serially (no mpirun) and on
+// each number of ranks; checks every column against the serial run.
+void checkReproduces(const std::string& script, const std::vector<std::string>& vars,
+                     const std::vector<int>& rankCounts, double bound) {
+  TempDir dir;
+  const auto run = [&](int ranks) {
+    std::vector<std::string> args{"-in",   std::string(SPH_SOURCE_DIR) + "/" + script, "-var",
+                                  "out",   dir.file(fmt::format("ranks{}", ranks)),    "-var",
+                                  "share", std::string(SPH_SOURCE_DIR) + "/share"};
+    args.insert(args.end(), vars.begin(), vars.end());
+    const auto result = runRanks(ranks, args, dir.path());
+    INFO(fmt::format("{} on {} ranks:\n{}\n{}", script, ranks, result.out, result.err));
+    REQUIRE(result.status == 0);
+    return readDump(dir.read(fmt::format("ranks{}/final.dump", ranks)));
+  };
+  const DumpState serial = run(0);
+  REQUIRE(serial.particles.size() > 100);
+  for (int ranks : rankCounts) {
+    const DumpState parallel = run(ranks);
+    for (const auto& [column, difference] : relativeDifferences(serial, parallel)) {
+      UNSCOPED_INFO(
+          fmt::format("{} on {} ranks: column {} differs from serial by {:.3g} "
+                      "(relative)",
+                      script, ranks, column, difference));
+      CHECK(difference <= bound);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("mpi: the dam break on 2 and 4 ranks is the serial run to 1e-10 over 100 steps",
+          "[mpi]") {
+  checkReproduces("tests/parallel/dambreak_final.sph",
+                  {"-var", "resolution", "10", "-var", "T_end", "0.26"}, {2, 4}, 1e-10);
+}
+
+TEST_CASE(
+    "mpi: a periodic Taylor-Green box on 2 and 4 ranks is the serial run to 1e-10 over 120 steps",
+    "[mpi]") {
+  checkReproduces("tests/parallel/taylor_green_final.sph",
+                  {"-var", "N", "24", "-var", "tend", "0.1"}, {2, 4}, 1e-10);
+}
+
+TEST_CASE("mpi: the shock tube on 2 and 4 ranks is the serial run to 1e-10 over 100 steps",
+          "[mpi]") {
+  checkReproduces("tests/parallel/shocktube_final.sph", {"-var", "steps", "100"}, {2, 4}, 1e-10);
+}
+#endif
