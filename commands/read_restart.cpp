@@ -54,7 +54,6 @@ std::string newestMatch(const Args& args, const std::string& pattern) {
 
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 1, "FILE");
-  requireOneRank(args);
   const std::string path =
       args[1].find('*') == std::string::npos ? args[1] : newestMatch(args, args[1]);
   const RestartSummary s = readRestartFile(session, path);

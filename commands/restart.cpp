@@ -9,7 +9,6 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 3, "N [FILE [FILE2]]");
-  requireOneRank(args);
   RestartSettings settings;
   settings.every = args.nonNegativeInteger(1, "N, write a restart file every N steps (0: never)");
   if (settings.every == 0) {

@@ -14,7 +14,6 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 1, "FILE");
-  requireOneRank(args);
   requireBox(session, args);
   const std::string path = vtuStepFile(args[1], session.system().step);
   try {
@@ -22,8 +21,9 @@ void run(Session& session, const Args& args) {
   } catch (const RunError& e) {
     args.failWith(1, e.what());
   }
-  session.log().message(fmt::format("Wrote restart file '{}' at step {} ({} particles)", path,
-                                    session.system().step, session.system().particles.owned()));
+  session.log().message(
+      fmt::format("Wrote restart file '{}' at step {} ({} particles)", path, session.system().step,
+                  world().sum(static_cast<std::int64_t>(session.system().particles.owned()))));
 }
 }  // namespace
 

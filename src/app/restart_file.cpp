@@ -14,6 +14,8 @@
 #include "io/atomic_file.h"
 #include "io/binary_stream.h"
 #include "io/path_policy.h"
+#include "parallel/run_agreement.h"
+#include "run/run_state_digest.h"
 #include "shell/args.h"
 
 namespace sph {
@@ -21,6 +23,9 @@ namespace sph {
 namespace {
 constexpr std::string_view kMagic = "SPHRSTRT";
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 8;
+// The state digest of a file written on several ranks whose forces are those the next step
+// needs: the run continues from them, with its neighbours built anew (NeighborManager::start).
+constexpr std::uint64_t kForcesCurrent = 1;
 
 // ---- particles: every field, owned particles only, in memory order ----
 
@@ -52,12 +57,23 @@ void readValue(BinaryReader& r, T& v) {
   }
 }
 
+// On several MPI ranks (collective) rank 0 writes every rank's particles, in rank order: a
+// file that reads back on any number of ranks.
 void writeParticles(BinaryWriter& w, const Particles& P) {
+  const Communicator& comm = world();
   const size_t n = P.owned();
   w.u32(static_cast<std::uint32_t>(P.dimension()));  // vector fields have as many components
-  w.u64(n);
+  w.u64(static_cast<std::uint64_t>(comm.sum(static_cast<std::int64_t>(n))));
   P.forEachField([&](const auto& field) {
-    for (size_t i = 0; i < n; ++i) writeValue(w, field[i]);
+    if (!comm.parallel()) {
+      for (size_t i = 0; i < n; ++i) writeValue(w, field[i]);
+      return;
+    }
+    BinaryWriter local;
+    for (size_t i = 0; i < n; ++i) writeValue(local, field[i]);
+    const std::vector<char> all =
+        comm.gather(std::vector<char>(local.bytes().begin(), local.bytes().end()));
+    w.append(std::string_view(all.data(), all.size()));
   });
 }
 
@@ -223,9 +239,19 @@ std::string encode(const Session& session) {
   w.u64(s.journal.entries().size());
   for (const auto& entry : s.journal.entries()) w.strings(entry);
   writeScene(w, s);
-  w.i64(s.step), w.f64(s.time), w.f64(s.dt), w.i64(s.lostParticles);
-  w.vectors(s.lastBuild.positions);
-  w.i64(s.lastBuild.step), w.f64(s.lastBuild.cutoff), w.u64(s.lastBuild.stateDigest);
+  w.i64(s.step), w.f64(s.time), w.f64(s.dt), w.i64(world().sum(s.lostParticles));
+  if (!world().parallel()) {
+    w.vectors(s.lastBuild.positions);
+    w.i64(s.lastBuild.step), w.f64(s.lastBuild.cutoff), w.u64(s.lastBuild.stateDigest);
+  } else {
+    // The ranks' own neighbour builds do not carry over to another decomposition: no
+    // positions, and whether the forces held are those the next step needs (on every rank).
+    const bool current = !world().any(
+        !(s.lastBuild.stateDigest != 0 && s.lastBuild.stateDigest == runStateDigest(s)));
+    w.vectors(VectorField(s.dimension));
+    w.i64(s.lastBuild.step), w.f64(s.lastBuild.cutoff);
+    w.u64(current ? kForcesCurrent : 0);
+  }
   w.u64(s.restart.next);
   writeStates(w, s.fixes);
   writeStates(w, s.dumps);
@@ -305,6 +331,21 @@ void restoreStates(const std::vector<ObjectState>& states,
   }
 }
 
+// Where a run read from the file may continue from the forces it holds: a file written on one
+// rank that the replay restored exactly, or one written on several that says so. On one rank
+// the first keeps its neighbour positions too; otherwise each rank drops the particles of the
+// others and keeps the forces only.
+void distribute(System& s) {
+  NeighborBuildRecord& record = s.lastBuild;
+  const bool current = record.positions.empty()
+                           ? record.stateDigest == kForcesCurrent
+                           : record.stateDigest != 0 && record.stateDigest == runStateDigest(s);
+  if (!world().parallel() && !record.positions.empty()) return;
+  s.keepOwnedParticles();
+  record.positions = VectorField(s.dimension);
+  record.stateDigest = current ? runStateDigest(s) : 0;
+}
+
 // Replays the journal into the (empty) system and restores the rest of the image.
 void apply(Session& session, RestartImage& image) {
   System& s = session.system();
@@ -317,6 +358,7 @@ void apply(Session& session, RestartImage& image) {
                                             image.scene.particles.dimension(), s.dimension));
       }
       s.box = image.scene.box;
+      s.decompose();
       s.ntypes = image.scene.ntypes;
       s.typeMass = image.scene.typeMass;
       s.groups = image.scene.groups;
@@ -330,7 +372,7 @@ void apply(Session& session, RestartImage& image) {
     }
   }
   s.step = image.step, s.time = image.time, s.dt = image.dt;
-  s.lostParticles = image.lostParticles;
+  s.lostParticles = world().root() ? image.lostParticles : 0;  // summed over the ranks
   s.lastBuild = std::move(image.lastBuild);
   if (image.restartNext >= std::max<size_t>(s.restart.files.size(), 1)) {
     throw BinaryFormatError("the next restart file is not one of the restart command's");
@@ -342,6 +384,7 @@ void apply(Session& session, RestartImage& image) {
     s.dumps[k]->lastWrittenStep = image.dumps[k].lastWrittenStep;
   }
   s.journal.assign(std::move(image.journal));
+  distribute(s);
 }
 
 std::string readWholeFile(const std::string& path) {
@@ -408,7 +451,9 @@ void writeRestartFile(const Session& session, const std::string& path) {
   std::string file(kMagic);
   file += header.bytes();
   file += payload;
-  writeFileAtomically(path, file);
+  agreeOnFailure(world(), [&] {
+    if (world().root()) writeFileAtomically(path, file);
+  });
 }
 
 RestartSummary readRestartFile(Session& session, const std::string& path) {

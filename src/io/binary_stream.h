@@ -29,6 +29,9 @@ class BinaryWriter {
   void i32s(const std::vector<int>& v);
   void u32s(const std::vector<std::uint32_t>& v);
 
+  // Bytes another writer encoded, as they are.
+  void append(std::string_view encoded) { bytes_.append(encoded); }
+
   const std::string& bytes() const { return bytes_; }
 
  private:

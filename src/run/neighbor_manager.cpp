@@ -54,13 +54,21 @@ bool NeighborManager::start(System& system) {
   NeighborBuildRecord& record = system.lastBuild;
   Particles& P = system.particles;
   // On several ranks every one must continue, or none.
-  const bool continues = !world().any(
-      !(record.stateDigest != 0 && record.cutoff == support_ + skin_ &&
-        record.positions.size() == P.owned() && record.stateDigest == runStateDigest(system)));
+  const bool continues =
+      !world().any(!(record.stateDigest != 0 && record.cutoff == support_ + skin_ &&
+                     record.stateDigest == runStateDigest(system)));
+  neighborsReplayed_ = false;
   if (!continues) {
     rebuild(system);
     return false;
   }
+  // A restart file read on another decomposition holds the forces but no build positions
+  // (restart_file.cpp): the neighbours are built anew from where the particles are.
+  if (world().any(record.positions.size() != P.owned())) {
+    rebuild(system);
+    return true;
+  }
+  neighborsReplayed_ = true;
   // Sort the positions of that build again: they were sorted then, so the order stays, and
   // the runs, the ghosts and the list come out as they were. Then the particles go back to
   // where they are now.

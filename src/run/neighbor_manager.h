@@ -31,6 +31,9 @@ class NeighborManager {
   // positions (System::lastBuild), so the run continues as if it had never stopped;
   // otherwise a fresh rebuild. Returns true when it continues.
   bool start(System& system);
+  // Whether start() rebuilt the last run's neighbour structures (false where it continued
+  // from the forces only, after a restart file read on another decomposition).
+  bool neighborsReplayed() const { return neighborsReplayed_; }
   // Records in System::lastBuild that the run leaves the state here (at the end of a run or
   // at an interrupt between steps), or, with valid false, that it must not be continued.
   void finish(System& system, bool valid) const;
@@ -53,7 +56,7 @@ class NeighborManager {
 
   NeighborList list_;
   NeighborRanges ranges_;
-  bool needList_ = false, pairsUseList_ = false;
+  bool needList_ = false, pairsUseList_ = false, neighborsReplayed_ = false;
   std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;
   std::int64_t builds_ = 0;

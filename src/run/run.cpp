@@ -202,7 +202,10 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
                                       D.grid()[1], D.grid()[2])
                         : "",
         omp_get_max_threads(),
-        continuation_ ? "; continues the last run (its neighbours and forces)" : ""));
+        !continuation_                   ? ""
+        : neighbors_.neighborsReplayed() ? "; continues the last run (its neighbours and forces)"
+                                         : "; continues the last run (its forces; neighbours "
+                                           "built anew)"));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
   output(firstChunk);

@@ -98,6 +98,29 @@ sphtest::RunResult runRanks(int ranks, const std::vector<std::string>& sphArgs,
   return sphtest::runProgram("mpirun", args, options);
 }
 
+// Runs `script` on `ranks` (0: serially, without mpirun) with -var out DIR/`name` and the
+// share folder; fails the test unless it succeeds.
+std::string runScript(int ranks, const std::string& script, const std::vector<std::string>& vars,
+                      const TempDir& dir, const std::string& name) {
+  std::vector<std::string> args{
+      "-in",   std::string(SPH_SOURCE_DIR) + "/" + script, "-var", "out", dir.file(name), "-var",
+      "share", std::string(SPH_SOURCE_DIR) + "/share"};
+  args.insert(args.end(), vars.begin(), vars.end());
+  const auto result = runRanks(ranks, args, dir.path());
+  INFO(fmt::format("{} on {} ranks:\n{}\n{}", script, ranks, result.out, result.err));
+  REQUIRE(result.status == 0);
+  return result.out;
+}
+
+void checkClose(const DumpState& reference, const DumpState& state, const std::string& what,
+                double bound) {
+  for (const auto& [column, difference] : relativeDifferences(reference, state)) {
+    UNSCOPED_INFO(
+        fmt::format("{}: column {} differs by {:.3g} (relative)", what, column, difference));
+    CHECK(difference <= bound);
+  }
+}
+
 // Runs `script` (which ends by writing final.dump in the folder) serially (no mpirun) and on
 // each number of ranks; checks every column against the serial run.
 void checkReproduces(const std::string& script, const std::vector<std::string>& vars,
@@ -144,5 +167,32 @@ TEST_CASE(
 TEST_CASE("mpi: the shock tube on 2 and 4 ranks is the serial run to 1e-10 over 100 steps",
           "[mpi]") {
   checkReproduces("tests/parallel/shocktube_final.sph", {"-var", "steps", "100"}, {2, 4}, 1e-10);
+}
+
+TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the run would have",
+          "[mpi]") {
+  // Taylor-Green, 60 steps, a restart file, 60 more: against 120 steps without a stop.
+  TempDir dir;
+  const std::vector<std::string> half{"-var", "N", "24", "-var", "tend", "0.05"};
+  const std::vector<std::string> whole{"-var", "N", "24", "-var", "tend", "0.1"};
+  runScript(0, "tests/parallel/taylor_green_final.sph", whole, dir, "whole");
+  const DumpState reference = readDump(dir.read("whole/final.dump"));
+  REQUIRE(reference.particles.size() == 576);
+  for (const auto& [writers, readers] : std::vector<std::pair<int, int>>{{2, 0}, {2, 4}, {0, 2}}) {
+    const std::string name = fmt::format("w{}r{}", writers, readers);
+    runScript(writers, "tests/parallel/restart_write.sph", half, dir, name);
+    const std::string out = runScript(
+        readers, "tests/parallel/restart_read.sph",
+        {"-var", "file", dir.file(name + "/half.restart"), "-var", "steps", "60"}, dir, name);
+    // It goes on from the forces in the file (the kick-drift-kick step's, from the predicted
+    // state), not from forces recomputed at the start.
+    CHECK(out.find("continues the last run (its forces; neighbours built anew)") !=
+          std::string::npos);
+    const std::string log = dir.read(name + "/final.dump");
+    checkClose(
+        reference, readDump(log),
+        fmt::format("written on {} ranks, read on {}", std::max(writers, 1), std::max(readers, 1)),
+        1e-10);
+  }
 }
 #endif
