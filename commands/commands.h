@@ -42,6 +42,8 @@ Entry pairSphEntry();
 Entry unitsEntry();
 Entry dimensionEntry();
 Entry processorsEntry();
+Entry balanceEntry();
+Entry fixBalanceEntry();
 Entry boundaryEntry();
 Entry atomStyleEntry();
 Entry latticeEntry();

@@ -13,6 +13,7 @@ RestartRole restartRole(std::string_view command) {
       {"units", RestartRole::Replayed},
       {"dimension", RestartRole::Replayed},
       {"processors", RestartRole::Stateless},
+      {"balance", RestartRole::Stateless},
       {"boundary", RestartRole::Replayed},
       {"atom_style", RestartRole::Replayed},
       {"lattice", RestartRole::Replayed},

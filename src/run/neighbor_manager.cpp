@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "neighbor/cell_grid.h"
 #include "neighbor/periodic_ghosts.h"
+#include "parallel/balance.h"
 #include "parallel/domain_exchange.h"
 #include "run/run_state_digest.h"
 
@@ -78,7 +79,9 @@ bool NeighborManager::start(System& system) {
   P.x = record.positions;
   const std::int64_t currentStep = system.step;
   system.step = step;
+  replaying_ = true;
   rebuild(system);
+  replaying_ = false;
   system.step = currentStep;
   for (size_t k = 0; k < lastPermutation_.size(); ++k) {
     if (lastPermutation_[k] != k) {
@@ -102,6 +105,12 @@ void NeighborManager::rebuild(System& system) {
   wrapPeriodic(P, system.box, system.dimension);
   shrinkWrap(system);
   if (comm.parallel()) {
+    // fix balance moves the cuts (and the particles) where due; not while the last run's
+    // structures are rebuilt, which must come out as they were.
+    if (balance_ && !replaying_ && system.step >= nextBalance_) {
+      balanceShift(system, balance_->params, cutoff, comm);
+      nextBalance_ = system.step + balance_->every;
+    }
     checkSubdomains(system, cutoff);
     migrateParticles(P, system.decomposition, system.box, comm);
   }

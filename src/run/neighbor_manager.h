@@ -1,11 +1,13 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "app/system.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
+#include "parallel/balance_params.h"
 
 namespace sph {
 
@@ -25,6 +27,8 @@ class NeighborManager {
     support_ = support, skin_ = skin;
     needList_ = listForFixes || listForPairs, pairsUseList_ = listForPairs;
   }
+  // fix balance: rebalance the subdomains at rebuilds on this schedule (several MPI ranks).
+  void setBalance(const std::optional<BalanceSchedule>& balance) { balance_ = balance; }
   void rebuild(System& system);
   // The first build of a run: where the state is exactly as the last run left it (the same
   // runStateDigest and cutoff), the structures of that run's last build are rebuilt from its
@@ -60,6 +64,9 @@ class NeighborManager {
   std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;
   std::int64_t builds_ = 0;
+  std::optional<BalanceSchedule> balance_;
+  std::int64_t nextBalance_ = 0;  // the first step at which a rebuild rebalances
+  bool replaying_ = false;        // start() rebuilds the last run's structures
 };
 
 }  // namespace sph

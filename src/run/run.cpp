@@ -74,6 +74,7 @@ void Runner::setup() {
       allInteract = allInteract && system_.pairInteracts(i, j);
   }
   neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList, !allInteract);
+  neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
 }
 

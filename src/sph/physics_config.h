@@ -1,14 +1,17 @@
 #pragma once
 #include <optional>
 
+#include "parallel/balance_params.h"
+
 namespace sph {
 
 // What the fixes of a scene switch on in the pair loop, gathered once at the start of a run.
 struct PhysicsConfig {
-  bool continuity = false;               // fix sph/density/continuity: dρ/dt
-  bool energy = false;                   // fix sph/pressure idealgas: de/dt with AV heating
-  std::optional<double> diffusionDelta;  // fix sph/density/diffusion δ
-  bool neighborList = false;             // a fix reads the index list (RunContext::neighbors)
+  bool continuity = false;                 // fix sph/density/continuity: dρ/dt
+  bool energy = false;                     // fix sph/pressure idealgas: de/dt with AV heating
+  std::optional<double> diffusionDelta;    // fix sph/density/diffusion δ
+  bool neighborList = false;               // a fix reads the index list (RunContext::neighbors)
+  std::optional<BalanceSchedule> balance;  // fix balance (several MPI ranks)
 };
 
 }  // namespace sph

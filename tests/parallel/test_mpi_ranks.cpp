@@ -169,6 +169,33 @@ TEST_CASE("mpi: the shock tube on 2 and 4 ranks is the serial run to 1e-10 over 
   checkReproduces("tests/parallel/shocktube_final.sph", {"-var", "steps", "100"}, {2, 4}, 1e-10);
 }
 
+TEST_CASE("mpi: balance evens out the dam break's ranks, and the run stays the serial one",
+          "[mpi]") {
+  TempDir dir;
+  const std::vector<std::string> vars{"-var", "resolution", "10", "-var", "T_end", "0.26"};
+  runScript(0, "tests/parallel/dambreak_balanced.sph", vars, dir, "serial");
+  const DumpState serial = readDump(dir.read("serial/final.dump"));
+  // Balanced, 2 ranks split the particles evenly; on a 2 x 2 grid the cuts are shared by
+  // whole rows and columns of subdomains, which a fluid in one corner cannot fill evenly.
+  for (const auto& [ranks, balanced] : std::vector<std::pair<int, double>>{{2, 1.05}, {4, 1.35}}) {
+    const std::string name = fmt::format("ranks{}", ranks);
+    const std::string out =
+        runScript(ranks, "tests/parallel/dambreak_balanced.sph", vars, dir, name);
+    // "balance: imbalance BEFORE -> AFTER ..."
+    const size_t at = out.find("balance: imbalance ");
+    REQUIRE(at != std::string::npos);
+    std::istringstream line(out.substr(at + 19));
+    double before = 0.0, after = 0.0;
+    std::string arrow;
+    line >> before >> arrow >> after;
+    INFO(out.substr(at, out.find('\n', at) - at));
+    CHECK(before > 1.3);
+    CHECK(after < balanced);
+    checkClose(serial, readDump(dir.read(name + "/final.dump")),
+               fmt::format("balanced dam break on {} ranks", ranks), 1e-10);
+  }
+}
+
 TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the run would have",
           "[mpi]") {
   // Taylor-Green, 60 steps, a restart file, 60 more: against 120 steps without a stop.
