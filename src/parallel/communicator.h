@@ -41,7 +41,12 @@ class Communicator {
   std::vector<std::int64_t> allGather(std::int64_t value) const;
   void barrier() const;
 
+  // Reductions and broadcasts made so far on several ranks (each a latency-bound message
+  // round, whose cost grows with log(ranks)): for the run summary.
+  std::int64_t collectives() const { return collectives_; }
+
  private:
+  mutable std::int64_t collectives_ = 0;
   friend Communicator& world();
   friend void initParallel(int& argc, char**& argv);
   int rank_ = 0, size_ = 1;

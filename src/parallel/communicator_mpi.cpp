@@ -11,8 +11,9 @@ namespace sph {
 
 namespace {
 template <typename T>
-T reduce(T value, MPI_Datatype type, MPI_Op op, const Communicator& comm) {
+T reduce(T value, MPI_Datatype type, MPI_Op op, const Communicator& comm, std::int64_t& count) {
   if (!comm.parallel()) return value;
+  ++count;
   T result{};
   MPI_Allreduce(&value, &result, 1, type, op, MPI_COMM_WORLD);
   return result;
@@ -65,39 +66,41 @@ bool builtWithMpi() {
 }
 
 double Communicator::sum(double v) const {
-  return reduce(v, MPI_DOUBLE, MPI_SUM, *this);
+  return reduce(v, MPI_DOUBLE, MPI_SUM, *this, collectives_);
 }
 double Communicator::min(double v) const {
-  return reduce(v, MPI_DOUBLE, MPI_MIN, *this);
+  return reduce(v, MPI_DOUBLE, MPI_MIN, *this, collectives_);
 }
 double Communicator::max(double v) const {
-  return reduce(v, MPI_DOUBLE, MPI_MAX, *this);
+  return reduce(v, MPI_DOUBLE, MPI_MAX, *this, collectives_);
 }
 std::int64_t Communicator::sum(std::int64_t v) const {
-  return reduce(v, MPI_INT64_T, MPI_SUM, *this);
+  return reduce(v, MPI_INT64_T, MPI_SUM, *this, collectives_);
 }
 std::int64_t Communicator::max(std::int64_t v) const {
-  return reduce(v, MPI_INT64_T, MPI_MAX, *this);
+  return reduce(v, MPI_INT64_T, MPI_MAX, *this, collectives_);
 }
 
 void Communicator::sum(std::vector<double>& values) const {
   if (!parallel() || values.empty()) return;
+  ++collectives_;
   MPI_Allreduce(MPI_IN_PLACE, values.data(), toInt(values.size()), MPI_DOUBLE, MPI_SUM,
                 MPI_COMM_WORLD);
 }
 
 bool Communicator::any(bool value) const {
-  return reduce(value ? 1 : 0, MPI_INT, MPI_MAX, *this) != 0;
+  return reduce(value ? 1 : 0, MPI_INT, MPI_MAX, *this, collectives_) != 0;
 }
 
 int Communicator::firstWith(bool value) const {
   const int mine = value ? rank_ : size_;
-  const int first = reduce(mine, MPI_INT, MPI_MIN, *this);
+  const int first = reduce(mine, MPI_INT, MPI_MIN, *this, collectives_);
   return first == size_ ? -1 : first;
 }
 
 std::string Communicator::broadcast(const std::string& text, int from) const {
   if (!parallel()) return text;
+  ++collectives_;
   std::uint64_t n = text.size();
   MPI_Bcast(&n, 1, MPI_UINT64_T, from, MPI_COMM_WORLD);
   std::string out = rank_ == from ? text : std::string(n, '\0');

@@ -1,11 +1,32 @@
 #include "parallel/domain_exchange.h"
 
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
 namespace sph {
 
+ExchangeCounters& exchangeCounters() {
+  static ExchangeCounters counters;
+  return counters;
+}
+
 namespace {
+// Adds the wall time of its scope to a counter.
+class Timed {
+ public:
+  explicit Timed(ExchangeCounters::Kind& kind)
+      : kind_(kind), start_(std::chrono::steady_clock::now()) {}
+  ~Timed() {
+    kind_.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  ExchangeCounters::Kind& kind_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 // Appends raw values to a byte buffer, and reads them back in the same order.
 class Packer {
  public:
@@ -63,12 +84,15 @@ size_t ghostBytes(int dimension, bool withId) {
 // Sends one swap's particles and unpacks what arrives into ghosts from `first` on (appending
 // them when `append`); returns how many arrived.
 size_t runSwap(Particles& P, const HaloSwap& swap, bool withId, bool append, size_t first,
-               const Communicator& comm) {
+               const Communicator& comm, ExchangeCounters::Kind& counter) {
   std::vector<char> buffer;
   if (swap.to >= 0) {
     buffer.reserve(swap.send.size() * ghostBytes(P.dimension(), withId));
     Packer out(buffer);
     for (std::uint32_t i : swap.send) packGhost(P, i, swap.shift, withId, out);
+  }
+  if (swap.to >= 0 && swap.to != comm.rank()) {
+    counter.bytes += static_cast<double>(buffer.size()), counter.messages += 1.0;
   }
   const std::vector<char> received = comm.sendReceive(buffer, swap.to, swap.from);
   const size_t count = received.size() / ghostBytes(P.dimension(), withId);
@@ -82,6 +106,8 @@ size_t runSwap(Particles& P, const HaloSwap& swap, bool withId, bool append, siz
 
 void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
                       const Communicator& comm) {
+  ExchangeCounters::Kind& counter = exchangeCounters().migrate;
+  const Timed timed(counter);
   P.clearGhosts();
   const int me = comm.rank();
   std::vector<std::vector<char>> outgoing(static_cast<size_t>(comm.size()));
@@ -93,6 +119,9 @@ void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
     leaves[i] = any = true;
     Packer out(outgoing[static_cast<size_t>(r)]);
     P.forEachField([&](const auto& field) { out.put(field[i]); });
+  }
+  for (const auto& part : outgoing) {
+    counter.bytes += static_cast<double>(part.size()), counter.messages += !part.empty();
   }
   const std::vector<std::vector<char>> incoming = comm.allToAll(outgoing);
   if (any) P.removeOwned(leaves);
@@ -115,6 +144,8 @@ void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
 
 void createHaloGhosts(Particles& P, const Decomposition& D, const Box& box, int dimension,
                       double cutoff, const Communicator& comm) {
+  ExchangeCounters::Kind& counter = exchangeCounters().build;
+  const Timed timed(counter);
   P.clearGhosts();
   const Vec3 length = box.length();
   for (int d = 0; d < dimension; ++d) {
@@ -137,15 +168,17 @@ void createHaloGhosts(Particles& P, const Decomposition& D, const Box& box, int 
       }
       if (swap.to < 0 && swap.from < 0) continue;
       swap.recvFirst = P.size();
-      swap.recvCount = runSwap(P, swap, true, true, swap.recvFirst, comm);
+      swap.recvCount = runSwap(P, swap, true, true, swap.recvFirst, comm, counter);
       P.halo.swaps.push_back(std::move(swap));
     }
   }
 }
 
 void refreshHalo(Particles& P, const Communicator& comm) {
+  ExchangeCounters::Kind& counter = exchangeCounters().refresh;
+  const Timed timed(counter);
   for (const HaloSwap& swap : P.halo.swaps) {
-    const size_t count = runSwap(P, swap, false, false, swap.recvFirst, comm);
+    const size_t count = runSwap(P, swap, false, false, swap.recvFirst, comm, counter);
     if (count != swap.recvCount) throw std::logic_error("halo refresh: another ghost count");
   }
 }

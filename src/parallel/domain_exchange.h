@@ -11,6 +11,17 @@ namespace sph {
 // copies of the particles of other subdomains (and periodic images) within the cutoff of its
 // own, on the same owned + ghost store as serial periodic images.
 
+// What this rank's exchanges sent to other ranks (not to itself) since the last reset: ghost
+// refreshes, halo builds and migrations, with the seconds they took (waiting included). For
+// the run summary and scripts/bench --mpi.
+struct ExchangeCounters {
+  struct Kind {
+    double bytes = 0.0, messages = 0.0, seconds = 0.0;
+  };
+  Kind refresh, build, migrate;
+};
+ExchangeCounters& exchangeCounters();
+
 // Sends each owned particle outside this rank's subdomain to the rank that owns its
 // position (all of its fields), and appends the ones other ranks send here. Drops ghosts
 // first. Particles that stay keep their order.

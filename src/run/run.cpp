@@ -11,7 +11,9 @@
 #include "core/interrupt.h"
 #include "output/thermo.h"
 #include "output/vtu_writer.h"
+#include "parallel/balance.h"
 #include "parallel/communicator.h"
+#include "parallel/domain_exchange.h"
 #include "parallel/run_agreement.h"
 #include "run/neighbor_manager.h"
 #include "run/run_checks.h"
@@ -30,8 +32,40 @@ struct RunTotals {
   Clock::time_point start = Clock::now();
   std::int64_t startStep = 0;
   double startTime = 0.0;
-  std::int64_t builds = 0;  // neighbour-list builds of the finished chunks
+  std::int64_t builds = 0;                           // neighbour-list builds of the finished chunks
+  std::int64_t collectives = world().collectives();  // at the start
 };
+
+// What the ranks exchanged over a whole run, per step and rank (means over the ranks), and
+// the share of the loop time it took (waiting for the other ranks included).
+std::string exchangeSummary(const Particles& particles, double steps, double seconds,
+                            std::int64_t collectivesAtStart) {
+  const Communicator& comm = world();
+  const double collectives = static_cast<double>(comm.collectives() - collectivesAtStart);
+  const ExchangeCounters& c = exchangeCounters();
+  const double perStep = 1.0 / (std::max(steps, 1.0) * comm.size());
+  // Reduced one after the other (the same order on every rank).
+  std::vector<double> sums{c.refresh.bytes,
+                           c.refresh.messages,
+                           c.build.bytes,
+                           c.build.messages,
+                           c.migrate.bytes,
+                           c.migrate.messages,
+                           c.refresh.seconds + c.build.seconds + c.migrate.seconds};
+  comm.sum(sums);
+  const double share = seconds > 0 ? 100.0 * sums[6] / comm.size() / seconds : 0.0;
+  const double spread = imbalance(particles, comm);
+  const auto kind = [&](size_t k, const char* name) {
+    return fmt::format("{} {:.4g} kB in {:.3g} messages", name, sums[k] * perStep / 1e3,
+                       sums[k + 1] * perStep);
+  };
+  return fmt::format(
+      "MPI exchange per step and rank: {}; {}; {}; {:.3g}% of the loop time (mean over {} "
+      "ranks); {:.3g} reductions and broadcasts per step; particle imbalance {:.4g} (max over "
+      "mean)",
+      kind(0, "ghost refresh"), kind(2, "halo builds"), kind(4, "migration"), share, comm.size(),
+      collectives / std::max(steps, 1.0), spread);
+}
 
 // One uninterrupted stretch of steps: set-up, the Verlet loop, output.
 class Runner {
@@ -180,6 +214,7 @@ void Runner::showProgress(std::int64_t done, std::int64_t total) {
 
 void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals& totals) {
   start_ = lastProgress_ = Clock::now();
+  if (firstChunk) exchangeCounters() = ExchangeCounters();
   setup();
   RunContext context{system_, session_.log(), neighbors_.list(), config_, deltaP_};
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
@@ -254,6 +289,8 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
       seconds, system_.step - totals.startStep, total, seconds > 0 ? done / seconds : 0.0,
       seconds > 0 ? done * particles / seconds : 0.0, totals.builds,
       system_.time - totals.startTime, system_.time));
+  if (world().parallel())
+    log.message(exchangeSummary(system_.particles, done, seconds, totals.collectives));
   const std::int64_t lost = world().sum(system_.lostParticles);
   if (lost > 0) {
     log.message(fmt::format("Lost particles so far: {}", lost));
