@@ -43,16 +43,17 @@ int runSph(int argc, char** argv) {
   try {
     options = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "ERROR: command line: %s\n", e.what());
+    if (world().root()) std::fprintf(stderr, "ERROR: command line: %s\n", e.what());
     return 1;
   }
   const Registry& registry = commandRegistry();
+  // (On several MPI ranks rank 0 speaks for all.)
   if (options.help) {
-    std::fputs(usageText(registry).c_str(), stdout);
+    if (world().root()) std::fputs(usageText(registry).c_str(), stdout);
     return 0;
   }
   if (options.version) {
-    std::printf("sph %s\n", kVersion);
+    if (world().root()) std::printf("sph %s%s\n", kVersion, builtWithMpi() ? " (MPI)" : "");
     return 0;
   }
 

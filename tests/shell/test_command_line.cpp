@@ -7,6 +7,7 @@
 
 #include "app/registry.h"
 #include "app/version.h"
+#include "parallel/communicator.h"
 #include "shell/interpreter.h"
 #include "shell/run_binary.h"
 
@@ -274,7 +275,9 @@ TEST_CASE("cli: --version", "[cli]") {
   TempDir dir;
   RUN_SPH(r, Args{"--version"}, "", dir.path());
   CHECK(r.status == 0);
-  CHECK(r.out == std::string("sph ") + sph::kVersion + "\n");
+  // A build with MPI domain decomposition says so.
+  CHECK(r.out ==
+        std::string("sph ") + sph::kVersion + (sph::builtWithMpi() ? " (MPI)" : "") + "\n");
   // The version is dotted numbers.
   const std::string version = sph::kVersion;
   CHECK(!version.empty());
