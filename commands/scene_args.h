@@ -16,7 +16,6 @@
 #include "app/session.h"
 #include "core/expression.h"
 #include "core/parse_number.h"
-#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -56,16 +55,6 @@ inline IntRange typeRange(const Args& args, size_t i, int ntypes) {
 }
 
 // Fails unless the simulation box exists (create_box or read_data).
-// For the commands that do not yet work on a domain-decomposed run (README, Running on several
-// MPI ranks): refused there rather than run on one rank's share of the particles.
-inline void requireOneRank(const Args& args) {
-  if (world().parallel()) {
-    args.failWith(0, fmt::format("works on one MPI rank only so far; this run has {} (run "
-                                 "the script without mpirun for this step)",
-                                 world().size()));
-  }
-}
-
 inline void requireBox(const Session& session, const Args& args) {
   if (!session.system().box.defined) {
     args.failWith(0, "no simulation box yet; use create_box or read_data first");

@@ -6,6 +6,8 @@
 #include "commands/commands.h"
 #include "commands/scene_args.h"
 #include "io/data_file.h"
+#include "parallel/domain_exchange.h"
+#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -13,18 +15,24 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 2, "FILE [nocoeff]");
-  requireOneRank(args);
   if (args.size() == 3) args.choice(2, {"nocoeff"}, "nocoeff");
   requireBox(session, args);
   const System& s = session.system();
   const std::string title = fmt::format(
       "LAMMPS data file via write_data, sph {}, timestep = {}, units = si, atom_style sph",
       kVersion, s.step);
-  try {
-    writeDataFile(args[1], title, s.box, s.ntypes, s.typeMass, s.particles);
-  } catch (const DataFileError& e) {
-    args.failWith(1, e.what());
-  }
+  // On several ranks, rank 0 writes every rank's particles (in rank order).
+  const Communicator& comm = world();
+  const Particles gathered = comm.parallel() ? gatherParticles(s.particles, comm) : Particles();
+  agreeOnFailure(comm, [&] {
+    if (!comm.root()) return;
+    try {
+      writeDataFile(args[1], title, s.box, s.ntypes, s.typeMass,
+                    comm.parallel() ? gathered : s.particles);
+    } catch (const DataFileError& e) {
+      args.failWith(1, e.what());
+    }
+  });
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include "commands/scene_args.h"
 #include "core/error.h"
 #include "output/vtu_writer.h"
+#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {

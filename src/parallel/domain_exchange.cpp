@@ -142,6 +142,27 @@ void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
   }
 }
 
+Particles gatherParticles(const Particles& P, const Communicator& comm) {
+  std::vector<char> local;
+  Packer out(local);
+  for (size_t i = 0; i < P.owned(); ++i) {
+    P.forEachField([&](const auto& field) { out.put(field[i]); });
+  }
+  const std::vector<char> all = comm.gather(local);
+  Particles gathered;
+  gathered.setDimension(P.dimension());
+  if (!comm.root()) return gathered;
+  size_t bytesPerParticle = 0;
+  P.forEachField([&](const auto& field) { bytesPerParticle += sizeof(field[0]); });
+  gathered.appendOwned(all.size() / bytesPerParticle);
+  Unpacker in(all);
+  for (size_t i = 0; i < gathered.owned(); ++i) {
+    gathered.forEachField([&](auto& field) { in.get(field[i]); });
+  }
+  if (!in.done()) throw std::logic_error("gathered particles not whole");
+  return gathered;
+}
+
 void createHaloGhosts(Particles& P, const Decomposition& D, const Box& box, int dimension,
                       double cutoff, const Communicator& comm) {
   ExchangeCounters::Kind& counter = exchangeCounters().build;

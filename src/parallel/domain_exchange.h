@@ -28,6 +28,10 @@ ExchangeCounters& exchangeCounters();
 void migrateParticles(Particles& particles, const Decomposition& decomposition, const Box& box,
                       const Communicator& comm);
 
+// Every rank's owned particles, in rank order, in one store on rank 0 (empty elsewhere):
+// for writers of a single file (write_data).
+Particles gatherParticles(const Particles& particles, const Communicator& comm);
+
 // Replaces the ghosts with the halo of width `cutoff`: one pair of swaps per direction,
 // recorded in particles.halo so that refreshHalo can replay them. Requires every subdomain to
 // be at least `cutoff` wide where it has a neighbour (the caller checks).

@@ -196,6 +196,42 @@ TEST_CASE("mpi: balance evens out the dam break's ranks, and the run stays the s
   }
 }
 
+TEST_CASE("mpi: write_data on 2 ranks writes the particles a serial run writes", "[mpi]") {
+  TempDir dir;
+  const std::string script = dir.write("scene.sph",
+                                       "dimension 2\n"
+                                       "boundary p f p\n"
+                                       "lattice sq 0.01\n"
+                                       "region box block 0 20 0 10 -0.5 0.5\n"
+                                       "create_box 2 box\n"
+                                       "create_atoms 1 box\n"
+                                       "region low block INF INF 0 3 INF INF\n"
+                                       "set region low type 2\n"
+                                       "mass * 1e-4\n"
+                                       "set group all density 1000\n"
+                                       "velocity all set 0.5 0 0 units box\n"
+                                       "write_data ${out}.data\n");
+  // The Atoms and Velocities lines, sorted (rank 0 writes them in rank order).
+  const auto lines = [&](const std::string& name) {
+    std::istringstream in(dir.read(name));
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) out.push_back(line);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (int ranks : {0, 2}) {
+    const auto result = runRanks(
+        ranks, {"-in", script, "-var", "out", dir.file(fmt::format("r{}", ranks))}, dir.path());
+    INFO(result.out + result.err);
+    REQUIRE(result.status == 0);
+  }
+  const auto serial = lines("r0.data"), parallel = lines("r2.data");
+  CHECK(serial.size() >= 2 * 200);  // 200 Atoms and 200 Velocities lines, and the header's
+  CHECK(parallel == serial);
+}
+
 TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the run would have",
           "[mpi]") {
   // Taylor-Green, 60 steps, a restart file, 60 more: against 120 steps without a stop.
