@@ -13,6 +13,7 @@
 
 #ifdef SPH_MPI
 namespace {
+using sphtest::countOf;
 using sphtest::RunOptions;
 using sphtest::TempDir;
 
@@ -230,6 +231,47 @@ TEST_CASE("mpi: write_data on 2 ranks writes the particles a serial run writes",
   const auto serial = lines("r0.data"), parallel = lines("r2.data");
   CHECK(serial.size() >= 2 * 200);  // 200 Atoms and 200 Velocities lines, and the header's
   CHECK(parallel == serial);
+}
+
+TEST_CASE("mpi: a run that fails in one subdomain stops every rank with one ERROR line", "[mpi]") {
+  // A tank under gravity pointing up, with a time step 100x too large: the top row leaves
+  // the box first, in the top subdomain, which is not rank 0's (processors 1 * *).
+  TempDir dir;
+  const std::string script = dir.write("unstable.sph",
+                                       "dimension 2\n"
+                                       "processors 1 * *\n"
+                                       "boundary f f p\n"
+                                       "lattice sq 0.01\n"
+                                       "region box block -3 23 -3 23 -0.5 0.5\n"
+                                       "create_box 1 box\n"
+                                       "region water block 0 20 0 20 INF INF\n"
+                                       "create_atoms 1 region water\n"
+                                       "mass * 0.1\n"
+                                       "set group all density 1000\n"
+                                       "pair_style sph wendland 0.013 artVisc 0.1 0 20 1e-6\n"
+                                       "pair_coeff * *\n"
+                                       "fix eos all sph/pressure Tait 57143 1000 7\n"
+                                       "fix rho all sph/density/continuity\n"
+                                       "fix move all nve/sph\n"
+                                       "fix g all gravity 9.81 vector 0 1 0\n"
+                                       "timestep 0.01\n"
+                                       "run 200\n");
+  std::string serialError;
+  for (int ranks : {0, 2, 4}) {
+    const auto result = runRanks(ranks, {"-in", script}, dir.path());
+    INFO(fmt::format("{} ranks:\n{}\n{}", ranks, result.out, result.err));
+    CHECK(!result.timedOut);
+    CHECK(result.status == 1);
+    CHECK(countOf(result.err, "ERROR:") == 1);
+    const size_t at = result.err.find("ERROR: ");
+    REQUIRE(at != std::string::npos);
+    const std::string error = result.err.substr(at, result.err.find('\n', at) - at);
+    CHECK(error.find("particle") != std::string::npos);
+    if (ranks == 0) serialError = error;
+    // The same step and quantity as the serial run (the particle may differ by round-off).
+    CHECK(error.substr(0, error.find("particle")) ==
+          serialError.substr(0, serialError.find("particle")));
+  }
 }
 
 TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the run would have",
