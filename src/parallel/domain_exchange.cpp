@@ -81,6 +81,19 @@ size_t ghostBytes(int dimension, bool withId) {
          (2 * static_cast<size_t>(dimension) + 5) * sizeof(double);
 }
 
+// A whole particle (every field), for migration and gathering.
+void packParticle(const Particles& P, size_t i, Packer& out) {
+  P.forEachField([&](const auto& field) { out.put(field[i]); });
+}
+void unpackParticle(Particles& P, size_t i, Unpacker& in) {
+  P.forEachField([&](auto& field) { in.get(field[i]); });
+}
+size_t particleBytes(const Particles& P) {
+  size_t bytes = 0;
+  P.forEachField([&](const auto& field) { bytes += sizeof(field[0]); });
+  return bytes;
+}
+
 // Sends one swap's particles and unpacks what arrives into ghosts from `first` on (appending
 // them when `append`); returns how many arrived.
 size_t runSwap(Particles& P, const HaloSwap& swap, bool withId, bool append, size_t first,
@@ -118,15 +131,14 @@ void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
     if (r == me) continue;
     leaves[i] = any = true;
     Packer out(outgoing[static_cast<size_t>(r)]);
-    P.forEachField([&](const auto& field) { out.put(field[i]); });
+    packParticle(P, i, out);
   }
   for (const auto& part : outgoing) {
     counter.bytes += static_cast<double>(part.size()), counter.messages += !part.empty();
   }
   const std::vector<std::vector<char>> incoming = comm.allToAll(outgoing);
   if (any) P.removeOwned(leaves);
-  size_t bytesPerParticle = 0;
-  P.forEachField([&](const auto& field) { bytesPerParticle += sizeof(field[0]); });
+  const size_t bytesPerParticle = particleBytes(P);
   size_t arriving = 0;
   for (const auto& part : incoming) arriving += part.size() / bytesPerParticle;
   if (arriving == 0) return;
@@ -136,7 +148,7 @@ void migrateParticles(Particles& P, const Decomposition& D, const Box& box,
     Unpacker in(part);
     const size_t count = part.size() / bytesPerParticle;
     for (size_t k = 0; k < count; ++k, ++next) {
-      P.forEachField([&](auto& field) { in.get(field[next]); });
+      unpackParticle(P, next, in);
     }
     if (!in.done()) throw std::logic_error("migration message not whole particles");
   }
@@ -146,18 +158,17 @@ Particles gatherParticles(const Particles& P, const Communicator& comm) {
   std::vector<char> local;
   Packer out(local);
   for (size_t i = 0; i < P.owned(); ++i) {
-    P.forEachField([&](const auto& field) { out.put(field[i]); });
+    packParticle(P, i, out);
   }
   const std::vector<char> all = comm.gather(local);
   Particles gathered;
   gathered.setDimension(P.dimension());
   if (!comm.root()) return gathered;
-  size_t bytesPerParticle = 0;
-  P.forEachField([&](const auto& field) { bytesPerParticle += sizeof(field[0]); });
+  const size_t bytesPerParticle = particleBytes(P);
   gathered.appendOwned(all.size() / bytesPerParticle);
   Unpacker in(all);
   for (size_t i = 0; i < gathered.owned(); ++i) {
-    gathered.forEachField([&](auto& field) { in.get(field[i]); });
+    unpackParticle(gathered, i, in);
   }
   if (!in.done()) throw std::logic_error("gathered particles not whole");
   return gathered;
