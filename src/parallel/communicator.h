@@ -37,9 +37,6 @@ class Communicator {
   std::vector<std::vector<char>> allToAll(const std::vector<std::vector<char>>& send) const;
   // Every rank's bytes, concatenated in rank order, on rank 0 (empty elsewhere).
   std::vector<char> gather(const std::vector<char>& local) const;
-  // Every rank's count, in rank order, on every rank.
-  std::vector<std::int64_t> allGather(std::int64_t value) const;
-  void barrier() const;
 
   // Reductions and broadcasts made so far on several ranks (each a latency-bound message
   // round, whose cost grows with log(ranks)): for the run summary.

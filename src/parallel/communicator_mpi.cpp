@@ -162,18 +162,4 @@ std::vector<char> Communicator::gather(const std::vector<char>& local) const {
   return all;
 }
 
-std::vector<std::int64_t> Communicator::allGather(std::int64_t value) const {
-  std::vector<std::int64_t> all(static_cast<size_t>(size_));
-  if (!parallel()) {
-    all[0] = value;
-    return all;
-  }
-  MPI_Allgather(&value, 1, MPI_INT64_T, all.data(), 1, MPI_INT64_T, MPI_COMM_WORLD);
-  return all;
-}
-
-void Communicator::barrier() const {
-  if (parallel()) MPI_Barrier(MPI_COMM_WORLD);
-}
-
 }  // namespace sph

@@ -54,9 +54,5 @@ std::vector<std::vector<char>> Communicator::allToAll(
 std::vector<char> Communicator::gather(const std::vector<char>& local) const {
   return local;
 }
-std::vector<std::int64_t> Communicator::allGather(std::int64_t value) const {
-  return {value};
-}
-void Communicator::barrier() const {}
 
 }  // namespace sph

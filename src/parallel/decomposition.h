@@ -33,7 +33,6 @@ class Decomposition {
   const std::array<int, 3>& grid() const { return grid_; }
   const std::array<int, 3>& coords() const { return coords_; }
   const std::vector<double>& cuts(int d) const { return cuts_[static_cast<size_t>(d)]; }
-  int ranks() const { return grid_[0] * grid_[1] * grid_[2]; }
   int rank() const { return rankAt(coords_); }
   int rankAt(const std::array<int, 3>& coords) const {
     return coords[0] + grid_[0] * (coords[1] + grid_[1] * coords[2]);
