@@ -7,6 +7,8 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "core/error.h"
+#include "core/memory_budget.h"
 #include "parallel/communicator.h"
 #include "shell/args.h"
 
@@ -30,7 +32,18 @@ bool unitsKeyword(const Args& args, size_t first, size_t& unitsWord) {
   return lattice;
 }
 
+void create(Session& session, const Args& args);
+
+// A signal stops the point generation; nothing has been added to the store by then.
 void run(Session& session, const Args& args) {
+  try {
+    create(session, args);
+  } catch (const RunError& e) {
+    throw RunError(fmt::format("create_atoms: {}; no particles were created", e.what()));
+  }
+}
+
+void create(Session& session, const Args& args) {
   args.expectCount(1, 2, -1, "TYPE box|region REGION|single X Y Z|random N SEED REGION");
   requireBox(session, args);
   System& s = session.system();
@@ -53,6 +66,29 @@ void run(Session& session, const Args& args) {
                                    limitText(session.limits.maxParticles), n));
     }
   };
+  const Communicator& comm = world();
+  // The memory the new particles take, asked before anything is allocated: each point while
+  // the list of them is made (Vec3, every MPI rank makes every point) and its place in the
+  // store. `pointCopies` is 2 where the list grows by doubling (an unknown count).
+  const auto checkMemory = [&](double count, double pointCopies) {
+    const double bytes = count * (pointCopies * sizeof(Vec3) * comm.size() +
+                                  static_cast<double>(Particles::bytesPerParticle(s.dimension)));
+    // Rank 0 decides for all, so that every rank refuses or none does.
+    const std::string why = comm.broadcast(
+        memoryRefusal(bytes, fmt::format("{:.0f} particles need", count)).value_or(""));
+    return why.empty() ? std::nullopt : std::optional<std::string>(why);
+  };
+  // A lattice is judged by its candidates first (for the whole box they are its points and a
+  // few cells more); only when a region's would not fit are the points inside it counted,
+  // which takes time but no memory.
+  const auto checkLatticeMemory = [&](const Region* region) {
+    const auto why = checkMemory(latticeCandidates(*s.lattice, region, s.box, s.dimension), 2.0);
+    if (!why) return;
+    if (!region) args.failWith(2, *why);
+    const double count =
+        static_cast<double>(latticePointCount(*s.lattice, region, s.box, s.dimension));
+    if (const auto exact = checkMemory(count, 2.0)) args.failWith(2, *exact);
+  };
   size_t unitsWord = 0;
   std::vector<Vec3> points;
   switch (style) {
@@ -60,6 +96,7 @@ void run(Session& session, const Args& args) {
       unitsKeyword(args, 3, unitsWord);
       needLattice();
       checkSize(nullptr);
+      checkLatticeMemory(nullptr);
       points = latticePoints(*s.lattice, nullptr, s.box, s.dimension);
       break;
     case 1: {  // region REGION
@@ -67,6 +104,7 @@ void run(Session& session, const Args& args) {
       unitsKeyword(args, 4, unitsWord);
       needLattice();
       checkSize(region.get());
+      checkLatticeMemory(region.get());
       points = latticePoints(*s.lattice, region.get(), s.box, s.dimension);
       break;
     }
@@ -93,6 +131,7 @@ void run(Session& session, const Args& args) {
       RegionPtr region;
       if (args.word(5, "a region ID or NULL") != "NULL") region = findRegion(session, args, 5);
       unitsKeyword(args, 6, unitsWord);
+      if (const auto why = checkMemory(static_cast<double>(n), 1.0)) args.failWith(3, *why);
       points = randomPoints(static_cast<size_t>(n), static_cast<std::uint64_t>(seed), region.get(),
                             s.box, s.dimension);
       if (points.size() < static_cast<size_t>(n)) {
@@ -104,7 +143,6 @@ void run(Session& session, const Args& args) {
     }
   }
   Particles& P = s.particles;
-  const Communicator& comm = world();
   const std::int64_t before = comm.sum(static_cast<std::int64_t>(P.owned()));
   const double total = static_cast<double>(before) + static_cast<double>(points.size());
   if (total > session.limits.maxParticles) {

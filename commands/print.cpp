@@ -1,15 +1,10 @@
 // print "TEXT" [file F] [append F] [screen yes|no]
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
 #include "app/session.h"
 #include "commands/commands.h"
 #include "core/error.h"
-#include "io/parent_folders.h"
-#include "io/path_policy.h"
+#include "io/output_file.h"
 #include "parallel/run_agreement.h"
 #include "shell/args.h"
 
@@ -23,7 +18,7 @@ struct PrintParams {
   bool screen = true;
 };
 
-// Writes TEXT to the file (parent folders made as dumps make them).
+// Writes TEXT to the file under the output-file policy (io/output_file.h).
 void writeText(const PrintParams& params);
 
 bool isKeyword(const std::string& w) {
@@ -58,22 +53,14 @@ void run(Session& session, const Args& args) {
 }
 
 void writeText(const PrintParams& params) {
-  {
-    if (const auto why = pathRefusal(params.file)) {
-      throw InputError(fmt::format("print: cannot write '{}': {}", params.file, *why));
+  try {
+    if (params.append) {
+      appendOutputFile(params.file, params.text + "\n", false);
+    } else {
+      writeOutputFile(params.file, params.text + "\n");
     }
-    // Missing parent folders are created, as dumps do.
-    if (const auto e = createParentFolders(params.file)) {
-      throw InputError(fmt::format("print: cannot create folder '{}' for '{}': {}", e->folder,
-                                   params.file, e->reason));
-    }
-    std::FILE* f = std::fopen(params.file.c_str(), params.append ? "a" : "w");
-    if (!f) {
-      throw InputError(
-          fmt::format("print: cannot open '{}': {}", params.file, std::strerror(errno)));
-    }
-    std::fprintf(f, "%s\n", params.text.c_str());
-    std::fclose(f);
+  } catch (const RunError& e) {
+    throw InputError(fmt::format("print: {}", e.what()));
   }
 }
 }  // namespace

@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+
 #include "app/session.h"
 #include "commands/commands.h"
 #include "shell/args.h"
@@ -10,6 +13,30 @@
 namespace sph::commands {
 
 namespace {
+// A run whose step count or simulated time would leave what a 64-bit integer or a double
+// holds is refused before it starts, as is a time step too small to change t (t + dt == t):
+// either would run on with a wrong clock and no particle moving.
+void refuseUnrepresentable(const System& s, std::int64_t steps, const Args& args) {
+  if (steps == 0) return;
+  const std::int64_t room = std::numeric_limits<std::int64_t>::max() - s.step;
+  if (steps > room) {
+    args.fail(1, fmt::format("at most {} steps from step {} (the step counter is a 64-bit "
+                             "integer)",
+                             room, s.step));
+  }
+  const double end = s.time + static_cast<double>(steps) * s.dt;
+  if (!std::isfinite(end)) {
+    args.failWith(1, fmt::format("expected a run that ends at a finite time, got t = {:.6g} s "
+                                 "+ {} steps of dt = {:.6g} s",
+                                 s.time, steps, s.dt));
+  }
+  if (s.time + s.dt == s.time) {
+    args.failWith(0, fmt::format("expected a time step that advances t = {:.6g} s, got dt = "
+                                 "{:.6g} s (t + dt == t in double precision)",
+                                 s.time, s.dt));
+  }
+}
+
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, -1, "N [upto] [every M \"CMD\" ...]");
   RunParams params;
@@ -27,6 +54,7 @@ void run(Session& session, const Args& args) {
     args.fail(1,
               fmt::format("at most {} steps (this session's limit)", session.limits.maxRunSteps));
   }
+  refuseUnrepresentable(session.system(), params.steps, args);
   if (i < args.size()) {
     args.choice(i, {"every"}, "upto or every");
     params.every = args.positiveInteger(i + 1, "M after every, a positive number of steps");

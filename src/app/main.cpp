@@ -11,6 +11,7 @@
 #include "app/version.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "io/output_file.h"
 #include "io/path_policy.h"
 #include "parallel/communicator.h"
 #include "shell/interactive.h"
@@ -21,6 +22,7 @@ int runSph(int argc, char** argv);
 }
 
 int main(int argc, char** argv) {
+  sph::ignoreBrokenPipes();
   sph::initParallel(argc, argv);
   int status = 1;
   try {
@@ -106,7 +108,12 @@ int runSph(int argc, char** argv) {
   } catch (const QuitRequest& quit) {
     status = quit.status;
   }
-  session.log().flush();
+  try {
+    session.log().checkWrites();  // the last lines, still buffered
+  } catch (const RunError& e) {
+    session.log().error(std::string("ERROR: ") + e.what());
+    if (status == 0) status = 1;
+  }
   return status;
 }
 }  // namespace

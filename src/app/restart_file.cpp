@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
@@ -11,8 +12,9 @@
 #include "app/session.h"
 #include "app/version.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "core/memory_budget.h"
 #include "io/binary_stream.h"
+#include "io/output_file.h"
 #include "io/path_policy.h"
 #include "parallel/run_agreement.h"
 #include "run/run_state_digest.h"
@@ -396,6 +398,16 @@ std::string readWholeFile(const std::string& path) {
     throw InputError(fmt::format("read_restart: cannot open '{}': {}", path, std::strerror(errno)),
                      1);
   }
+  // Every rank holds the file whole while its particles are decoded into the stores, which
+  // together take about the file's size. Rank 0 decides for all.
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  const double fileBytes = error ? 0.0 : static_cast<double>(size);
+  const std::string why = world().broadcast(
+      memoryRefusal(fileBytes * (1.0 + world().size()),
+                    fmt::format("reading '{}' ({}) needs", path, bytesText(fileBytes)))
+          .value_or(""));
+  if (!why.empty()) throw InputError("read_restart: " + why, 1);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) {
@@ -452,7 +464,7 @@ void writeRestartFile(const Session& session, const std::string& path) {
   file += header.bytes();
   file += payload;
   agreeOnFailure(world(), [&] {
-    if (world().root()) writeFileAtomically(path, file);
+    if (world().root()) writeOutputFile(path, file);
   });
 }
 

@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include "core/error.h"
+
 namespace sph {
 
 namespace {
@@ -22,6 +24,10 @@ void installScriptInterruptHandlers() {
 
 std::string interruptName() {
   return interruptSignal == SIGTERM ? "SIGTERM" : "Ctrl-C";
+}
+
+void stopIfInterrupted() {
+  if (interruptRequested.exchange(false)) throw RunError("interrupted (" + interruptName() + ")");
 }
 
 }  // namespace sph

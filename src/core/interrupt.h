@@ -21,4 +21,9 @@ void installScriptInterruptHandlers();
 // "Ctrl-C" for SIGINT, "SIGTERM" for SIGTERM: how messages name what stopped a run.
 std::string interruptName();
 
+// For a long command other than run (create_atoms over a huge lattice): throws RunError
+// "interrupted (Ctrl-C)" when a signal asked to stop, and takes the request, as the run loop
+// does between steps. Cheap enough for every few thousand items of work.
+void stopIfInterrupted();
+
 }  // namespace sph

@@ -1,12 +1,14 @@
 #include "core/log.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
-#include "io/path_policy.h"
+#include "io/output_file.h"
 #include "parallel/communicator.h"
 
 namespace sph {
@@ -18,31 +20,52 @@ bool quiet() {
   return !world().root();
 }
 
-void writeLine(std::FILE* f, std::string_view text) {
-  if (quiet()) return;
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fputc('\n', f);
-}
 }  // namespace
+
+void Log::writeLine(std::FILE* f, std::string_view text) {
+  if (quiet()) return;
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fputc('\n', f) != EOF;
+  if (!written) noteFailure(f, errno);
+}
+
+void Log::noteFailure(std::FILE* f, int error) {
+  if (f == logFile_ && logError_ == 0) logError_ = error;
+  if (f == out_ && screenError_ == 0) screenError_ = error;
+}
+
+void Log::checkWrites() {
+  if (logFile_ && std::fflush(logFile_) != 0) noteFailure(logFile_, errno);
+  if (std::fflush(out_) != 0) noteFailure(out_, errno);
+  if (logError_ != 0) {
+    const std::string message =
+        fmt::format("log: cannot write '{}': {}", logPath_, std::strerror(logError_));
+    closeLogFile();  // so that the error itself is not written there again
+    throw RunError(message);
+  }
+  if (screenError_ != 0) {
+    const int error = std::exchange(screenError_, 0);
+    screen_ = false;  // nothing more is tried there
+    throw RunError(fmt::format("screen: cannot write standard output: {}", std::strerror(error)));
+  }
+}
 
 Log::~Log() {
   closeLogFile();
 }
 
 void Log::openLogFile(const std::string& path, bool append) {
-  if (const auto why = pathRefusal(path)) {
-    throw InputError("log: cannot write '" + path + "': " + *why, 1);
-  }
   std::FILE* f = nullptr;
   std::string failure;
   if (!quiet()) {
-    f = std::fopen(path.c_str(), append ? "a" : "w");
-    if (!f) failure = std::strerror(errno);
+    try {
+      f = openOutputStream(path, append);
+    } catch (const RunError& e) {
+      failure = e.what();
+    }
   }
   failure = world().broadcast(failure);
-  if (!failure.empty()) {
-    throw InputError("log: cannot open '" + path + "' for writing: " + failure, 1);
-  }
+  if (!failure.empty()) throw InputError("log: " + failure, 1);
   closeLogFile();
   logFile_ = f;
   logPath_ = path;
@@ -51,6 +74,7 @@ void Log::openLogFile(const std::string& path, bool append) {
 void Log::closeLogFile() {
   if (logFile_) std::fclose(logFile_);
   logFile_ = nullptr;
+  logError_ = 0;
   logPath_.clear();
 }
 

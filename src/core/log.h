@@ -34,6 +34,12 @@ class Log {
   void warning(std::string_view text);    // "WARNING: text"
   void error(std::string_view text);      // text as given (already starts with "ERROR:")
   void flush();
+  // Flushes both streams and throws RunError for the first write that failed since the last
+  // check ("log: cannot write 'PATH': REASON", the log then closed; or "screen: cannot write
+  // standard output: REASON", the screen then off): a full disk, a pipe whose reader left.
+  // Called after every command and every step.
+  void checkWrites();
+  bool writeFailed() const { return logError_ != 0 || screenError_ != 0; }
   // A progress line that rewrites itself (\r), only when the screen is a terminal; never in
   // the log or piped output. clearProgress() wipes it before normal output.
   bool progressShown() const;
@@ -41,6 +47,11 @@ class Log {
   void clearProgress();
 
  private:
+  void writeLine(std::FILE* f, std::string_view text);
+  void noteFailure(std::FILE* f, int error);
+
+  int logError_ = 0;     // errno of the first failed write to the log file
+  int screenError_ = 0;  // ... and to the screen
   bool screen_ = true;
   bool muted_ = false;
   std::FILE* out_ = stdout;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/interrupt.h"
+
 namespace sph {
 
 namespace {
@@ -34,15 +36,17 @@ double latticeCandidates(const Lattice& lattice, const Region* region, const Box
   return n;
 }
 
+namespace {
+// Calls visit(x) for every lattice point inside the region and the box, in LAMMPS's order.
 // Cell index ranges along each axis are widened by two cells so that basis points with
 // fractions up to 2 (basis + origin) near the bounds are not missed.
-std::vector<Vec3> latticePoints(const Lattice& lattice, const Region* region, const Box& box,
-                                int dimension) {
-  std::vector<Vec3> points;
+template <typename Visit>
+void forEachLatticePoint(const Lattice& lattice, const Region* region, const Box& box,
+                         int dimension, Visit&& visit) {
   Vec3 lo, hi;
   searchBounds(region, box, lo, hi);
   for (int d = 0; d < dimension; ++d) {
-    if (!(lo[d] <= hi[d])) return points;
+    if (!(lo[d] <= hi[d])) return;
   }
   const Vec3 cell = lattice.cellSize();
   const std::vector<Vec3> basis = lattice.basis();
@@ -53,18 +57,34 @@ std::vector<Vec3> latticePoints(const Lattice& lattice, const Region* region, co
   }
   for (std::int64_t k = first[2]; k <= last[2]; ++k) {
     for (std::int64_t j = first[1]; j <= last[1]; ++j) {
+      stopIfInterrupted();  // once per row of cells
       for (std::int64_t i = first[0]; i <= last[0]; ++i) {
         for (const Vec3& b : basis) {
           Vec3 x((static_cast<double>(i) + b.x()) * cell.x(),
                  (static_cast<double>(j) + b.y()) * cell.y(),
                  (static_cast<double>(k) + b.z()) * cell.z());
           if (dimension == 2) x.z() = 0.0;
-          if (accepted(x, region, box, dimension)) points.push_back(x);
+          if (accepted(x, region, box, dimension)) visit(x);
         }
       }
     }
   }
+}
+}  // namespace
+
+std::vector<Vec3> latticePoints(const Lattice& lattice, const Region* region, const Box& box,
+                                int dimension) {
+  std::vector<Vec3> points;
+  forEachLatticePoint(lattice, region, box, dimension,
+                      [&points](const Vec3& x) { points.push_back(x); });
   return points;
+}
+
+std::size_t latticePointCount(const Lattice& lattice, const Region* region, const Box& box,
+                              int dimension) {
+  std::size_t n = 0;
+  forEachLatticePoint(lattice, region, box, dimension, [&n](const Vec3&) { ++n; });
+  return n;
 }
 
 std::optional<Vec3> singlePoint(const Vec3& x, const Box& box, int dimension) {
@@ -85,8 +105,10 @@ std::vector<Vec3> randomPoints(std::size_t n, std::uint64_t seed, const Region* 
   const auto uniform = [&generator] {
     return static_cast<double>(generator() >> 11) * 0x1.0p-53;  // [0, 1), 53 bits
   };
+  points.reserve(n);
   const std::size_t maxTries = 1000 * n + 10000;
   for (std::size_t tries = 0; points.size() < n && tries < maxTries; ++tries) {
+    if (tries % 65536 == 0) stopIfInterrupted();
     Vec3 x = Vec3::Zero();
     for (int d = 0; d < dimension; ++d) x[d] = lo[d] + uniform() * (hi[d] - lo[d]);
     if (accepted(x, region, box, dimension)) points.push_back(x);

@@ -15,9 +15,14 @@ namespace sph {
 
 // The lattice points inside `region` (nullptr: the whole box) and inside the box, in LAMMPS's
 // order: z cells, then y, then x, then the basis points of each cell. Only the cells covering
-// the region's bounds clipped to the box are visited; in 2D only the z = 0 plane.
+// the region's bounds clipped to the box are visited; in 2D only the z = 0 plane. Both this and
+// randomPoints throw RunError "interrupted (...)" when a signal asks to stop (SIGINT, SIGTERM).
 std::vector<Vec3> latticePoints(const Lattice& lattice, const Region* region, const Box& box,
                                 int dimension);
+
+// How many points latticePoints() gives, without storing them (for a memory estimate).
+std::size_t latticePointCount(const Lattice& lattice, const Region* region, const Box& box,
+                              int dimension);
 
 // How many lattice points latticePoints() would look at (cells visited times basis points),
 // as a double so that a runaway request (a tiny spacing in a big box) can be refused first.

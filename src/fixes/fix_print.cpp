@@ -2,32 +2,27 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-
 #include "core/error.h"
 #include "io/binary_stream.h"
-#include "io/parent_folders.h"
-#include "io/path_policy.h"
+#include "io/output_file.h"
 #include "parallel/run_agreement.h"
 #include "run/run_context.h"
 
 namespace sph {
 
 namespace {
-void openFile(const std::string& file, bool append, const std::string& firstLine,
-              const std::string& who) {
-  if (const auto why = pathRefusal(file)) {
-    throw InputError(fmt::format("{}: cannot write '{}': {}", who, file, *why));
+// Starts the file: replaced by the title line, or (appending) created if missing.
+void openFile(const std::string& file, bool append, const std::string& firstLine) {
+  try {
+    const std::string text = firstLine.empty() ? "" : firstLine + "\n";
+    if (append) {
+      appendOutputFile(file, text, false);
+    } else {
+      writeOutputFile(file, text);
+    }
+  } catch (const RunError& e) {
+    throw InputError(fmt::format("fix print: {}", e.what()));
   }
-  if (const auto e = createParentFolders(file)) {
-    throw InputError(fmt::format("{}: cannot write '{}': {}", who, file, e->reason));
-  }
-  std::ofstream out(file, append ? std::ios::app : std::ios::trunc);
-  if (!out)
-    throw InputError(fmt::format("{}: cannot write '{}': {}", who, file, std::strerror(errno)));
-  if (!firstLine.empty()) out << firstLine << '\n';
 }
 }  // namespace
 
@@ -41,7 +36,7 @@ FixPrint::FixPrint(std::string id, std::string group, std::uint32_t groupBit, Fi
   const bool append = params_.append || continueFile;
   // Rank 0 writes the file; a failure there is every rank's.
   agreeOnFailure(world(), [&] {
-    if (world().root()) openFile(params_.file, append, append ? "" : params_.title, "fix print");
+    if (world().root()) openFile(params_.file, append, append ? "" : params_.title);
   });
 }
 
@@ -68,12 +63,11 @@ void FixPrint::print(RunContext& context) {
     throw RunError(fmt::format("fix {} print at step {}: {}", id(), step, e.what()));
   }
   if (!params_.file.empty() && world().root()) {
-    std::ofstream out(params_.file, std::ios::app);
-    if (!out) {
-      throw RunError(fmt::format("fix {} print at step {}: cannot write '{}': {}", id(), step,
-                                 params_.file, std::strerror(errno)));
+    try {
+      appendOutputFile(params_.file, text + "\n", false);
+    } catch (const RunError& e) {
+      throw RunError(fmt::format("fix {} print at step {}: {}", id(), step, e.what()));
     }
-    out << text << '\n';
   }
   if (params_.screen) context.log.toScreen(text);
   context.log.toLogFile(text);

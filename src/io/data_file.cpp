@@ -2,16 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/parse_number.h"
-#include "io/atomic_file.h"
+#include "io/output_file.h"
 #include "io/path_policy.h"
 
 namespace sph {
@@ -284,6 +287,41 @@ std::vector<double> sectionMasses(int ntypes, const std::vector<double>& typeMas
   }
   return m;
 }
+// The "N atoms" of the header, read before the rest of the file; nullopt where the header
+// has none (the reader then names the problem).
+std::optional<std::int64_t> headerAtoms(std::istream& in) {
+  std::string text;
+  std::getline(in, text);  // the title
+  while (std::getline(in, text)) {
+    const std::vector<std::string> w = splitWords(text.substr(0, text.find('#')));
+    if (w.empty()) continue;
+    if (w.size() == 2 && w[1] == "atoms") return parseInteger(w[0]);
+    for (const char* section : kSections) {
+      if (w[0] == section) return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+// Refuses a file whose particles would not fit in memory before its lines are read: each
+// particle is an Atoms and a Velocities line held as words while the file is read (Line, up
+// to 11 words, most longer than a string keeps inline), then its place in the store (3D, the
+// larger). A header that claims more atoms than the file has room for (16 bytes an Atoms
+// line at least) is left to the reader to refuse.
+void refuseBeyondMemory(const std::string& path, std::ifstream& in) {
+  const std::optional<std::int64_t> atoms = headerAtoms(in);
+  in.clear();
+  in.seekg(0);
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (!atoms || *atoms <= 0 || error) return;
+  const double count = std::min(static_cast<double>(*atoms), static_cast<double>(size) / 16.0);
+  const double lineBytes = sizeof(Line) + 11.0 * (sizeof(std::string) + 32.0);
+  const double perParticle = 2.0 * lineBytes + static_cast<double>(Particles::bytesPerParticle(3));
+  if (const auto why = memoryRefusal(count * perParticle, fmt::format("{} atoms need", *atoms))) {
+    throw DataFileError(fmt::format("{}: {}", path, *why));
+  }
+}
 }  // namespace
 
 DataFileContents readDataFile(const std::string& path) {
@@ -292,6 +330,7 @@ DataFileContents readDataFile(const std::string& path) {
   }
   std::ifstream in(path);
   if (!in) throw DataFileError(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
+  refuseBeyondMemory(path, in);
   std::string title, text;
   std::getline(in, title);  // the first line is always the title, as in LAMMPS
   std::vector<Line> lines;
@@ -337,7 +376,7 @@ void writeDataFile(const std::string& path, const std::string& title, const Box&
                         number(P.v[i].z()));
   }
   try {
-    writeFileAtomically(path, text);
+    writeOutputFile(path, text);
   } catch (const RunError& e) {
     throw DataFileError(e.what());
   }

@@ -9,8 +9,8 @@
 
 #include "app/system.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/binary_stream.h"
+#include "io/output_file.h"
 #include "output/vtu_writer.h"
 #include "parallel/communicator.h"
 
@@ -102,9 +102,9 @@ void DumpCustom::write(const System& system) {
     if (!world().root()) {
       // rank 0 writes
     } else if (perStep || !written_) {
-      writeFileAtomically(file, text);
+      writeOutputFile(file, text);
     } else {
-      appendToFile(file, text);
+      appendOutputFile(file, text);
     }
     written_ = true;
   } catch (const RunError& e) {

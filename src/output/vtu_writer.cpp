@@ -19,7 +19,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "io/output_file.h"
 #include "io/parent_folders.h"
 
 namespace sph {
@@ -145,7 +145,7 @@ void writeVtu(const std::string& path, const VtuSnapshot& snapshot) {
   if (writer->Write() != 1) {
     throw RunError(fmt::format("cannot write '{}': VTK could not encode the grid", path));
   }
-  writeFileAtomically(path, writer->GetOutputString());
+  writeOutputFile(path, writer->GetOutputString());
 }
 
 namespace {
@@ -190,7 +190,7 @@ void writePvtu(const std::string& file, const VtuSnapshot& snapshot, int pieces)
     out += fmt::format("    <Piece Source=\"{}\"/>\n", xmlEscape(piece));
   }
   out += "  </PUnstructuredGrid>\n</VTKFile>\n";
-  writeFileAtomically(pvtuFile(file), out);
+  writeOutputFile(pvtuFile(file), out);
 }
 
 std::string vtuStepFile(const std::string& pattern, std::int64_t step) {
@@ -243,8 +243,8 @@ void VtuCollection::writeFiles() const {
   }
   series += "  ]\n}\n";
 
-  writeFileAtomically(pvdPath(), pvd);
-  writeFileAtomically(seriesPath(), series);
+  writeOutputFile(pvdPath(), pvd);
+  writeOutputFile(seriesPath(), series);
 }
 
 }  // namespace sph

@@ -52,6 +52,16 @@ void Particles::resizeAll(size_t n) {
   forEachField([n](auto& field) { field.resize(n); });
 }
 
+size_t Particles::bytesPerParticle(int dimension) {
+  Particles empty;
+  empty.setDimension(dimension);
+  size_t bytes = 0;
+  empty.forEachField([&bytes](const auto& field) {
+    bytes += sizeof(typename std::decay_t<decltype(field)>::value_type);
+  });
+  return bytes;
+}
+
 void Particles::reserve(size_t n) {
   forEachField([n](auto& field) { field.reserve(n); });
 }

@@ -60,6 +60,9 @@ class Particles {
   // Copies the state of each ghost's source into it (positions shifted); in a decomposed
   // run that is the halo exchange, and every rank must call it.
   void refreshGhosts();
+  // Bytes the store holds per particle in `dimension` (every field, no ghost bookkeeping): what
+  // commands that create particles estimate their memory from.
+  static size_t bytesPerParticle(int dimension);
   // The largest id in use (0 when empty).
   std::int64_t maxId() const;
   void clear();

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "app/restart_file.h"
 #include "app/session.h"
@@ -137,8 +138,17 @@ void Runner::step(RunContext& context) {
   for (const auto& fix : system_.fixes) {
     agreeOnFailure(comm, [&] { fix->initialIntegrate(context); });
   }
+  const double timeBefore = system_.time;
   system_.time += system_.dt;
   ++system_.step;
+  // The run command refuses a clock that cannot advance; a time step changed during the run
+  // (fix dt/sph) is checked here.
+  if (!(system_.time > timeBefore) || !std::isfinite(system_.time)) {
+    throw RunError(
+        fmt::format("step {}: the time t = {:.6g} s does not advance to a finite "
+                    "value with dt = {:.6g} s",
+                    system_.step, timeBefore, system_.dt));
+  }
   // Positions change only in initialIntegrate: check them before they are binned.
   agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
   bool lost = false;
@@ -272,6 +282,11 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     output(lastChunk && k + 1 == steps);
     writeRestartIfDue();
     showProgress(k + 1, steps);
+    if (log.writeFailed()) {  // the screen's pipe closed, the log's disk full: stop here
+      log.clearProgress();
+      neighbors_.finish(system_, true);
+      log.checkWrites();
+    }
   }
   log.clearProgress();
   neighbors_.finish(system_, true);

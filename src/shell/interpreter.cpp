@@ -261,6 +261,7 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
     std::vector<std::string> recorded = journaled ? texts : std::vector<std::string>{};
     entry->run(session_, Args(std::move(texts)));
     if (journaled && !session_.restoring()) session_.system().journal.record(recorded);
+    session_.log().checkWrites();
   } catch (const InputError& e) {
     long column = -1;
     size_t width = 1;

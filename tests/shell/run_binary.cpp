@@ -1,8 +1,12 @@
 #include "shell/run_binary.h"
 
 #include <fcntl.h>
+#include <linux/capability.h>
+#include <linux/securebits.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -104,6 +108,20 @@ std::vector<std::string> childEnvironment(
   return env;
 }
 
+// Root keeps uid 0 but loses every capability, CAP_DAC_OVERRIDE among them; the securebits
+// stop exec from giving them back (capabilities(7), "Capabilities and execution of programs by
+// root"). Only system calls, so it is safe between fork and exec.
+bool dropRootPowers() {
+  if (geteuid() != 0) return true;
+  if (prctl(PR_SET_SECUREBITS, SECBIT_NOROOT | SECBIT_NOROOT_LOCKED | SECBIT_NO_SETUID_FIXUP |
+                                   SECBIT_NO_SETUID_FIXUP_LOCKED) != 0) {
+    return false;
+  }
+  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+  __user_cap_data_struct data[2] = {};
+  return syscall(SYS_capset, &header, data) == 0;
+}
+
 void writeAll(int fd, const char* text) {
   size_t n = std::strlen(text);
   while (n > 0) {
@@ -145,6 +163,11 @@ RunResult runProgram(const std::string& program, const std::vector<std::string>&
       writeAll(2, "runProgram: cannot chdir to ");
       writeAll(2, options.dir.c_str());
       _exit(127);
+    }
+    if (options.withoutRootPowers && !dropRootPowers()) {
+      writeAll(2, "runProgram: cannot give up root's capabilities: ");
+      writeAll(2, std::strerror(errno));
+      _exit(126);
     }
     execvpe(argv[0], argv.data(), envp.data());
     writeAll(2, "runProgram: cannot exec ");

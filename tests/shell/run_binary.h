@@ -46,6 +46,10 @@ struct RunOptions {
   std::string dir;                                       // working directory ("" = ours)
   std::vector<std::pair<std::string, std::string>> env;  // set (replacing) in the child
   double timeoutSeconds = 30.0;                          // then SIGKILL
+  // Run as root, the child gives up root's powers (its capabilities, kept off across exec),
+  // so that file permissions apply to it as to any user: a read-only folder stays read-only.
+  // When that is not possible the child exits 126 with a reason on stderr.
+  bool withoutRootPowers = false;
 };
 
 // Runs `program` (a path, or a name looked up in PATH) with `args` (not including argv[0]).

@@ -218,9 +218,7 @@ TEST_CASE("cli: the log file", "[cli]") {
     RUN_SPH(r, (Args{"-log", "no/such/folder/x.log"}), script, dir.path());
     CHECK(r.status == 1);
     CHECK(r.out.empty());
-    CHECK(r.err ==
-          "ERROR: log: cannot open 'no/such/folder/x.log' for writing: No such file or "
-          "directory\n");
+    CHECK(r.err == "ERROR: log: cannot write 'no/such/folder/x.log': No such file or directory\n");
   }
 }
 

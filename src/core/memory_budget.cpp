@@ -1,0 +1,66 @@
+#include "core/memory_budget.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace sph {
+
+namespace {
+std::optional<double> memAvailable() {
+  std::ifstream in("/proc/meminfo");
+  std::string key, unit;
+  double value = 0.0;
+  while (in >> key >> value) {
+    std::getline(in, unit);
+    if (key == "MemAvailable:") return value * 1024.0;  // the file's unit is kB (KiB)
+  }
+  return std::nullopt;
+}
+
+// Room under this process's cgroup v2 limit: memory.max - memory.current of its own group.
+std::optional<double> cgroupRoom() {
+  std::ifstream self("/proc/self/cgroup");
+  std::string line, group;
+  while (std::getline(self, line)) {
+    if (line.rfind("0::", 0) == 0) group = line.substr(3);
+  }
+  if (group.empty()) return std::nullopt;
+  const std::string dir = "/sys/fs/cgroup" + (group == "/" ? std::string() : group);
+  std::ifstream maxFile(dir + "/memory.max"), currentFile(dir + "/memory.current");
+  std::string max;
+  double current = 0.0;
+  if (!(maxFile >> max) || max == "max" || !(currentFile >> current)) return std::nullopt;
+  std::istringstream number(max);
+  double limit = 0.0;
+  if (!(number >> limit)) return std::nullopt;
+  return std::max(0.0, limit - current);
+}
+}  // namespace
+
+std::optional<AvailableMemory> availableMemory() {
+  const auto system = memAvailable();
+  const auto cgroup = cgroupRoom();
+  if (cgroup && (!system || *cgroup < *system)) {
+    return AvailableMemory{*cgroup, "the cgroup's memory.max"};
+  }
+  if (system) return AvailableMemory{*system, "MemAvailable"};
+  return std::nullopt;
+}
+
+std::string bytesText(double bytes) {
+  if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes / 1e9);
+  if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes / 1e6);
+  return fmt::format("{:.0f} kB", bytes / 1e3);
+}
+
+std::optional<std::string> memoryRefusal(double bytes, const std::string& what) {
+  const auto available = availableMemory();
+  if (!available || bytes <= available->bytes) return std::nullopt;
+  return fmt::format("{} about {} of memory; this machine has {} available ({})", what,
+                     bytesText(bytes), bytesText(available->bytes), available->source);
+}
+
+}  // namespace sph
