@@ -6,6 +6,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "core/error.h"
 #include "io/data_file.h"
 #include "shell/args.h"
 
@@ -35,6 +36,9 @@ void run(Session& session, const Args& args) {
     data = readDataFile(args[1]);
   } catch (const DataFileError& e) {
     args.failWith(1, e.what());
+  } catch (const RunError& e) {
+    throw RunError(
+        fmt::format("read_data: {} while reading '{}'; nothing was read", e.what(), args[1]));
   }
   if (static_cast<double>(data.particles.owned()) > session.limits.maxParticles) {
     args.failWith(1, fmt::format("{}: expected at most {:.0f} particles, got {}", args[1],

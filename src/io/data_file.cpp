@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/memory_budget.h"
 #include "core/parse_number.h"
 #include "io/output_file.h"
@@ -335,6 +336,7 @@ DataFileContents readDataFile(const std::string& path) {
   std::getline(in, title);  // the first line is always the title, as in LAMMPS
   std::vector<Line> lines;
   for (int number = 2; std::getline(in, text); ++number) {
+    if (number % 65536 == 0) stopIfInterrupted();
     Line line;
     line.number = number;
     const size_t hash = text.find('#');

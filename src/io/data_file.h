@@ -41,7 +41,8 @@ class DataFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads a data file; throws DataFileError.
+// Reads a data file; throws DataFileError, or RunError "interrupted (...)" when a signal asks
+// to stop (a huge file).
 DataFileContents readDataFile(const std::string& path);
 
 // Writes the box, types and owned particles of a scene. typeMass (1..ntypes, 0 = not set)

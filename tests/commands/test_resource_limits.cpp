@@ -122,6 +122,29 @@ TEST_CASE("create_atoms stops at a signal and creates nothing", "[commands]") {
   CHECK(stateOf(t) == before);
 }
 
+TEST_CASE("read_data stops at a signal and reads nothing", "[commands]") {
+  const fs::path file = fs::temp_directory_path() / "sph_test_resource_limits_signal.data";
+  std::ofstream(file) << "title\n" << std::string(100000, '\n');  // long enough to be checked
+  TestSession t;
+  REQUIRE_FALSE(t.run("dimension 2\nboundary f f p\n"));
+  const std::string before = stateOf(t);
+  sph::interruptSignal = 2;  // SIGINT
+  sph::interruptRequested = true;
+  std::string error;
+  try {
+    t.session().interpreter().executeLine("read_data " + file.string());
+  } catch (const sph::LocatedError& e) {
+    error = e.what();
+  }
+  sph::interruptSignal = 0;
+  CHECK(error.substr(0, error.find('\n')) ==
+        "ERROR: read_data: interrupted (Ctrl-C) while reading '" + file.string() +
+            "'; nothing was read");
+  CHECK_FALSE(sph::interruptRequested);
+  CHECK(stateOf(t) == before);
+  fs::remove(file);
+}
+
 TEST_CASE("a run whose time or step count cannot be held is refused before it starts",
           "[commands]") {
   const std::string scene =
