@@ -20,6 +20,7 @@
 #include "run/run_checks.h"
 #include "run/run_context.h"
 #include "run/step_rollback.h"
+#include "run/thread_budget.h"
 #include "shell/interpreter.h"
 #include "sph/force_loop.h"
 
@@ -35,6 +36,8 @@ struct RunTotals {
   double startTime = 0.0;
   std::int64_t builds = 0;                           // neighbour-list builds of the finished chunks
   std::int64_t collectives = world().collectives();  // at the start
+  std::int64_t reducedThreadSteps = 0;  // steps on fewer threads than asked (ThreadBudget)
+  int fewestThreads = 0;
 };
 
 // What the ranks exchanged over a whole run, per step and rank (means over the ranks), and
@@ -256,7 +259,9 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   }
   output(firstChunk);
 
+  ThreadBudget threads(omp_get_max_threads());
   for (std::int64_t k = 0; k < steps; ++k) {
+    threads.beforeStep();
     if (interruptRequested.exchange(false)) {
       log.clearProgress();
       neighbors_.finish(system_, true);  // between steps: the state is consistent
@@ -291,6 +296,12 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   log.clearProgress();
   neighbors_.finish(system_, true);
   totals.builds += neighbors_.builds();
+  if (threads.reducedSteps() > 0) {
+    totals.reducedThreadSteps += threads.reducedSteps();
+    totals.fewestThreads = totals.fewestThreads == 0
+                               ? threads.fewest()
+                               : std::min(totals.fewestThreads, threads.fewest());
+  }
   if (!lastChunk) return;
   const std::string footer = thermoFooter(system_.thermo);
   if (!footer.empty()) log.message(footer);
@@ -304,6 +315,13 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
       seconds, system_.step - totals.startStep, total, seconds > 0 ? done / seconds : 0.0,
       seconds > 0 ? done * particles / seconds : 0.0, totals.builds,
       system_.time - totals.startTime, system_.time));
+  if (totals.reducedThreadSteps > 0) {
+    log.message(
+        fmt::format("Other processes were using the CPUs: {} of {} steps ran on fewer "
+                    "than {} threads (down to {})",
+                    totals.reducedThreadSteps, system_.step - totals.startStep, threads.requested(),
+                    totals.fewestThreads));
+  }
   if (world().parallel())
     log.message(exchangeSummary(system_.particles, done, seconds, totals.collectives));
   const std::int64_t lost = world().sum(system_.lostParticles);

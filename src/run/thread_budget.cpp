@@ -1,0 +1,108 @@
+#include "run/thread_budget.h"
+
+#include <omp.h>
+#include <sched.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace sph {
+
+namespace {
+// Long enough for /proc/stat's ticks (1/100 s) to resolve a core's share, short enough that a
+// run reacts within a second to a process starting beside it.
+constexpr std::chrono::milliseconds kInterval{500};
+
+std::vector<int> affinityCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  }
+  return cpus;
+}
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
+
+ThreadBudget::ThreadBudget(int requested)
+    : requested_(requested), current_(requested), fewest_(requested) {
+  const char* fixed = std::getenv("SPH_FIXED_THREADS");
+  enabled_ = requested > 1 && !(fixed && std::string(fixed) == "1");
+  if (!enabled_) return;
+  cpus_ = affinityCpus();
+  last_ = sample(cpus_);
+  enabled_ = !cpus_.empty() && last_.has_value();
+}
+
+ThreadBudget::~ThreadBudget() {
+  if (enabled_) omp_set_num_threads(requested_);
+}
+
+int ThreadBudget::choose(int requested, int cpus, double others) {
+  // Under half a CPU of others (a shell, a short burst) the machine counts as quiet, and a
+  // request beyond the CPUs is the user's own choice.
+  if (others < 0.5) return std::max(requested, 1);
+  const int left = static_cast<int>(std::lround(static_cast<double>(cpus) - others));
+  return std::clamp(left, 1, std::max(requested, 1));
+}
+
+// The busy time of every CPU in `cpus` (user, nice, system, irq, softirq, steal: all but idle
+// and iowait) from the "cpuN" lines of /proc/stat, and this process's own CPU time.
+std::optional<ThreadBudget::Sample> ThreadBudget::sample(const std::vector<int>& cpus) {
+  std::ifstream in("/proc/stat");
+  if (!in) return std::nullopt;
+  static const double tick = static_cast<double>(sysconf(_SC_CLK_TCK));
+  Sample s;
+  s.wall = std::chrono::steady_clock::now();
+  s.ownSeconds = processCpuSeconds();
+  std::string line;
+  size_t found = 0;
+  while (std::getline(in, line)) {
+    if (line.compare(0, 3, "cpu") != 0 || line.size() < 4 || line[3] < '0' || line[3] > '9') {
+      continue;
+    }
+    std::istringstream words(line.substr(3));
+    int cpu = -1;
+    double user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
+    words >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal;
+    if (std::find(cpus.begin(), cpus.end(), cpu) == cpus.end()) continue;
+    s.busySeconds += (user + nice + system + irq + softirq + steal) / tick;
+    ++found;
+  }
+  if (found != cpus.size()) return std::nullopt;
+  return s;
+}
+
+void ThreadBudget::beforeStep() {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_->wall >= kInterval) {
+    if (const auto s = sample(cpus_)) {
+      const double wall = std::chrono::duration<double>(s->wall - last_->wall).count();
+      const double others = std::max(0.0, (s->busySeconds - last_->busySeconds) -
+                                              (s->ownSeconds - last_->ownSeconds)) /
+                            wall;
+      const int next = choose(requested_, static_cast<int>(cpus_.size()), others);
+      if (next != current_) omp_set_num_threads(next);
+      current_ = next;
+      fewest_ = std::min(fewest_, current_);
+      last_ = s;
+    }
+  }
+  if (current_ < requested_) ++reducedSteps_;
+}
+
+}  // namespace sph
