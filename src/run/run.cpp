@@ -36,7 +36,9 @@ struct RunTotals {
   double startTime = 0.0;
   std::int64_t builds = 0;                           // neighbour-list builds of the finished chunks
   std::int64_t collectives = world().collectives();  // at the start
-  std::int64_t reducedThreadSteps = 0;  // steps on fewer threads than asked (ThreadBudget)
+  // ThreadBudget: steps under a cap set by other processes' use, the fewest threads then,
+  // and steps on one thread because it was faster.
+  std::int64_t reducedThreadSteps = 0, fasterThreadSteps = 0;
   int fewestThreads = 0;
 };
 
@@ -259,7 +261,13 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   }
   output(firstChunk);
 
-  ThreadBudget threads(omp_get_max_threads());
+  ThreadBudget& threads = threadBudget();
+  threads.startRun();
+  // The asked-for thread count again after the run, also when it fails.
+  struct EndRun {
+    ThreadBudget& budget;
+    ~EndRun() { budget.endRun(); }
+  } endRun{threads};
   for (std::int64_t k = 0; k < steps; ++k) {
     threads.beforeStep();
     if (interruptRequested.exchange(false)) {
@@ -296,8 +304,9 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   log.clearProgress();
   neighbors_.finish(system_, true);
   totals.builds += neighbors_.builds();
-  if (threads.reducedSteps() > 0) {
-    totals.reducedThreadSteps += threads.reducedSteps();
+  totals.fasterThreadSteps += threads.fasterReducedSteps();
+  if (threads.loadReducedSteps() > 0) {
+    totals.reducedThreadSteps += threads.loadReducedSteps();
     totals.fewestThreads = totals.fewestThreads == 0
                                ? threads.fewest()
                                : std::min(totals.fewestThreads, threads.fewest());
@@ -321,6 +330,12 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
                     "than {} threads (down to {})",
                     totals.reducedThreadSteps, system_.step - totals.startStep, threads.requested(),
                     totals.fewestThreads));
+  }
+  if (totals.fasterThreadSteps > 0) {
+    log.message(fmt::format(
+        "One thread was faster than {} for this scene (its steps are "
+        "short): {} of {} steps ran on it",
+        threads.requested(), totals.fasterThreadSteps, system_.step - totals.startStep));
   }
   if (world().parallel())
     log.message(exchangeSummary(system_.particles, done, seconds, totals.collectives));

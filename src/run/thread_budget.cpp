@@ -18,6 +18,12 @@ namespace {
 // Long enough for /proc/stat's ticks (1/100 s) to resolve a core's share, short enough that a
 // run reacts within a second to a process starting beside it.
 constexpr std::chrono::milliseconds kInterval{500};
+// A timing trial of one thread count: long enough for a few dozen short steps.
+constexpr std::chrono::milliseconds kTrial{100};
+// Steps longer than this gain from every thread whatever the barriers cost: no timing trial.
+constexpr double kShortStepSeconds = 5e-3;
+// Trials between trials of one thread against the cap (5 s).
+constexpr int kSettledTrials = 50;
 
 std::vector<int> affinityCpus() {
   cpu_set_t set;
@@ -37,18 +43,37 @@ double processCpuSeconds() {
 }
 }  // namespace
 
-ThreadBudget::ThreadBudget(int requested)
-    : requested_(requested), current_(requested), fewest_(requested) {
-  const char* fixed = std::getenv("SPH_FIXED_THREADS");
-  enabled_ = requested > 1 && !(fixed && std::string(fixed) == "1");
-  if (!enabled_) return;
-  cpus_ = affinityCpus();
-  last_ = sample(cpus_);
-  enabled_ = !cpus_.empty() && last_.has_value();
+ThreadBudget& threadBudget() {
+  static ThreadBudget budget;
+  return budget;
 }
 
-ThreadBudget::~ThreadBudget() {
-  if (enabled_) omp_set_num_threads(requested_);
+void ThreadBudget::startRun() {
+  if (!initialised_) {
+    initialised_ = true;
+    const char* fixed = std::getenv("SPH_FIXED_THREADS");
+    cpus_ = affinityCpus();
+    last_ = sample(cpus_);
+    enabled_ = !(fixed && std::string(fixed) == "1") && !cpus_.empty() && last_.has_value();
+  }
+  const int requested = omp_get_max_threads();
+  if (requested != requested_) {
+    requested_ = cap_ = current_ = requested;
+    phase_ = Phase::OnCap, trialSeconds_ = 0.0, trialSteps_ = 0;
+  }
+  loadReducedSteps_ = fasterReducedSteps_ = 0;
+  stepStart_.reset();
+  fewest_ = cap_;
+  if (enabled_ && current_ != requested_) omp_set_num_threads(current_);
+}
+
+void ThreadBudget::endRun() {
+  if (current_ != requested_) omp_set_num_threads(requested_);
+}
+
+void ThreadBudget::use(int threads) {
+  if (threads != current_) omp_set_num_threads(threads);
+  current_ = threads;
 }
 
 int ThreadBudget::choose(int requested, int cpus, double others) {
@@ -86,23 +111,58 @@ std::optional<ThreadBudget::Sample> ThreadBudget::sample(const std::vector<int>&
   return s;
 }
 
-void ThreadBudget::beforeStep() {
-  if (!enabled_) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (now - last_->wall >= kInterval) {
-    if (const auto s = sample(cpus_)) {
-      const double wall = std::chrono::duration<double>(s->wall - last_->wall).count();
-      const double others = std::max(0.0, (s->busySeconds - last_->busySeconds) -
-                                              (s->ownSeconds - last_->ownSeconds)) /
-                            wall;
-      const int next = choose(requested_, static_cast<int>(cpus_.size()), others);
-      if (next != current_) omp_set_num_threads(next);
-      current_ = next;
-      fewest_ = std::min(fewest_, current_);
-      last_ = s;
-    }
+void ThreadBudget::tune(double stepSeconds) {
+  switch (phase_) {
+    case Phase::OnCap:
+      capStepSeconds_ = stepSeconds;
+      if (cap_ > 1 && stepSeconds < kShortStepSeconds) {
+        phase_ = Phase::OnOne;
+        use(1);
+      } else {
+        phase_ = Phase::Settled, settledTrials_ = 0;
+      }
+      break;
+    case Phase::OnOne:
+      use(stepSeconds < capStepSeconds_ ? 1 : cap_);
+      phase_ = Phase::Settled, settledTrials_ = 0;
+      break;
+    case Phase::Settled:
+      if (++settledTrials_ >= kSettledTrials) phase_ = Phase::OnCap, use(cap_);
+      break;
   }
-  if (current_ < requested_) ++reducedSteps_;
+}
+
+void ThreadBudget::sampleLoad(std::chrono::steady_clock::time_point now) {
+  if (now - last_->wall < kInterval) return;
+  const auto s = sample(cpus_);
+  if (!s) return;
+  const double wall = std::chrono::duration<double>(s->wall - last_->wall).count();
+  const double others =
+      std::max(0.0, (s->busySeconds - last_->busySeconds) - (s->ownSeconds - last_->ownSeconds)) /
+      wall;
+  last_ = s;
+  const int cap = choose(requested_, static_cast<int>(cpus_.size()), others);
+  if (cap == cap_) return;
+  // Another process came or went: time the new cap afresh.
+  cap_ = cap, phase_ = Phase::OnCap;
+  use(cap_);
+  trialSeconds_ = 0.0, trialSteps_ = 0;
+}
+
+void ThreadBudget::beforeStep() {
+  if (!enabled_ || requested_ <= 1) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (stepStart_)
+    trialSeconds_ += std::chrono::duration<double>(now - *stepStart_).count(), ++trialSteps_;
+  sampleLoad(now);
+  if (trialSeconds_ >= std::chrono::duration<double>(kTrial).count() && trialSteps_ > 0) {
+    tune(trialSeconds_ / static_cast<double>(trialSteps_));
+    trialSeconds_ = 0.0, trialSteps_ = 0;
+  }
+  stepStart_ = std::chrono::steady_clock::now();
+  fewest_ = std::min(fewest_, cap_);
+  if (cap_ < requested_) ++loadReducedSteps_;
+  if (phase_ == Phase::Settled && current_ < cap_) ++fasterReducedSteps_;
 }
 
 }  // namespace sph

@@ -6,33 +6,43 @@
 
 namespace sph {
 
-// How many OpenMP threads the next steps of a run use, on a machine that other processes may
-// share. Each step waits for all its threads at every barrier; when another process holds a
-// core, one of the threads is off the CPU for a scheduler slice at a time and the others spin
-// waiting for it, so two 2-thread runs on 2 cores each take several times as long as a
-// 1-thread run (measured in share/bench/README.md). Between steps the budget measures how
-// busy the CPUs this process may run on were, less its own use, and runs on as many threads
-// as there are CPUs left (at least one, at most what was asked for). Results do not depend
-// on the thread count (bit for bit), so the count may change between any two steps.
+// How many OpenMP threads the steps of runs use. Results do not depend on the thread count
+// (bit for bit), so the count may change between any two steps; two things lower it.
+//
+// Other processes. Each step waits for all its threads at every barrier; when another process
+// holds a core, one thread is off the CPU for a scheduler slice at a time while the others
+// spin waiting for it, and two 2-thread runs on 2 cores take several times as long as two
+// 1-thread runs (share/bench/README.md). About every half second the budget measures how busy
+// the CPUs this process may run on were, less its own use, and caps the count at the CPUs
+// left (at least one, at most what was asked for).
+//
+// Short steps. Where a step takes under a few milliseconds, its dozen parallel loops' fork and
+// join cost as much as a second thread gains (scenes of a few thousand particles), so the
+// budget times a tenth of a second of steps on one thread against as long on the cap and keeps
+// the faster, trying again every few seconds of steps.
+//
+// The OpenMP thread count is the process's, and so is the budget (threadBudget()): what it
+// learnt carries over from one run to the next, which matters for scripts that run many short
+// runs. Between runs the count is the one asked for.
 class ThreadBudget {
  public:
-  // `requested`: the threads asked for (omp_get_max_threads() when the run starts).
-  explicit ThreadBudget(int requested);
-  // Puts the requested count back (the next command sees the user's setting).
-  ~ThreadBudget();
-  ThreadBudget(const ThreadBudget&) = delete;
-  ThreadBudget& operator=(const ThreadBudget&) = delete;
-
-  // Called before each step: about every half second, measures and sets the thread count.
+  // Around each run: startRun takes the count asked for (omp_get_max_threads()) and sets the
+  // budget's; endRun puts the asked-for count back.
+  void startRun();
+  void endRun();
+  // Called before each step of a run.
   void beforeStep();
-  int requested() const { return requested_; }
-  // Steps run with fewer threads than requested, and the fewest used.
-  std::int64_t reducedSteps() const { return reducedSteps_; }
-  int fewest() const { return fewest_; }
 
-  // The threads to use when `others` CPUs' worth of work of other processes runs on the
-  // `cpus` CPUs this process may use: `requested` below half a CPU of others, else the CPUs
-  // left, rounded, from 1 to `requested`.
+  int requested() const { return requested_; }
+  // Over the current run: steps under a cap set by other processes' use, the fewest threads
+  // then, and steps on one thread below the cap because that was faster.
+  std::int64_t loadReducedSteps() const { return loadReducedSteps_; }
+  int fewest() const { return fewest_; }
+  std::int64_t fasterReducedSteps() const { return fasterReducedSteps_; }
+
+  // The cap when `others` CPUs' worth of work of other processes runs on the `cpus` CPUs this
+  // process may use: `requested` below half a CPU of others, else the CPUs left, rounded,
+  // from 1 to `requested`.
   static int choose(int requested, int cpus, double others);
 
  private:
@@ -42,14 +52,27 @@ class ThreadBudget {
     double ownSeconds = 0.0;   // this process's CPU time
   };
   static std::optional<Sample> sample(const std::vector<int>& cpus);
+  void use(int threads);
+  void sampleLoad(std::chrono::steady_clock::time_point now);
+  // At the end of a timing trial of `stepSeconds` per step on the current count.
+  void tune(double stepSeconds);
 
-  int requested_;
-  int current_;
-  int fewest_;
+  enum class Phase { OnCap, OnOne, Settled };
+  bool initialised_ = false, enabled_ = false;
+  int requested_ = 1, cap_ = 1, current_ = 1, fewest_ = 1;
   std::vector<int> cpus_;  // the CPUs of this process's affinity mask
   std::optional<Sample> last_;
-  std::int64_t reducedSteps_ = 0;
-  bool enabled_;
+  // The timing trial: the time inside steps (not between runs) and the steps.
+  std::optional<std::chrono::steady_clock::time_point> stepStart_;
+  double trialSeconds_ = 0.0;
+  std::int64_t trialSteps_ = 0;
+  Phase phase_ = Phase::OnCap;
+  double capStepSeconds_ = 0.0;
+  int settledTrials_ = 0;
+  std::int64_t loadReducedSteps_ = 0, fasterReducedSteps_ = 0;
 };
+
+// The process's budget.
+ThreadBudget& threadBudget();
 
 }  // namespace sph
