@@ -155,7 +155,12 @@ void Runner::step(RunContext& context) {
                     system_.step, timeBefore, system_.dt));
   }
   // Positions change only in initialIntegrate: check them before they are binned.
-  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
+  agreeOnFailure(comm, [&] {
+    checkFinite(system_, config_.energy);
+    // The screen's pipe closed or the log's disk is full (seen on rank 0 only): stop here,
+    // agreed with the check above at no extra exchange.
+    if (context.log.writeFailed()) context.log.checkWrites();
+  });
   bool lost = false;
   agreeOnFailure(comm, [&] {
     lost = removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
@@ -172,7 +177,12 @@ void Runner::step(RunContext& context) {
   for (const auto& fix : system_.fixes) {
     agreeOnFailure(comm, [&] { fix->finalIntegrate(context); });
   }
-  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
+  agreeOnFailure(comm, [&] {
+    checkFinite(system_, config_.energy);
+    // The screen's pipe closed or the log's disk is full (seen on rank 0 only): stop here,
+    // agreed with the check above at no extra exchange.
+    if (context.log.writeFailed()) context.log.checkWrites();
+  });
   for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->endOfStep(context); });
 }
 
@@ -230,6 +240,14 @@ void Runner::showProgress(std::int64_t done, std::int64_t total) {
 void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals& totals) {
   start_ = lastProgress_ = Clock::now();
   if (firstChunk) exchangeCounters() = ExchangeCounters();
+  // The set-up (neighbours, first forces) already on the budget's threads; the asked-for
+  // count again after the run, also when it fails.
+  ThreadBudget& threads = threadBudget();
+  threads.startRun();
+  struct EndRun {
+    ThreadBudget& budget;
+    ~EndRun() { budget.endRun(); }
+  } endRun{threads};
   setup();
   RunContext context{system_, session_.log(), neighbors_.list(), config_, deltaP_};
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
@@ -252,7 +270,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
         comm.parallel() ? fmt::format("{} MPI ranks ({} x {} x {}) of ", comm.size(), D.grid()[0],
                                       D.grid()[1], D.grid()[2])
                         : "",
-        omp_get_max_threads(),
+        threads.requested(),
         !continuation_                   ? ""
         : neighbors_.neighborsReplayed() ? "; continues the last run (its neighbours and forces)"
                                          : "; continues the last run (its forces; neighbours "
@@ -261,13 +279,6 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   }
   output(firstChunk);
 
-  ThreadBudget& threads = threadBudget();
-  threads.startRun();
-  // The asked-for thread count again after the run, also when it fails.
-  struct EndRun {
-    ThreadBudget& budget;
-    ~EndRun() { budget.endRun(); }
-  } endRun{threads};
   for (std::int64_t k = 0; k < steps; ++k) {
     threads.beforeStep();
     if (interruptRequested.exchange(false)) {
@@ -295,11 +306,6 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     output(lastChunk && k + 1 == steps);
     writeRestartIfDue();
     showProgress(k + 1, steps);
-    if (log.writeFailed()) {  // the screen's pipe closed, the log's disk full: stop here
-      log.clearProgress();
-      neighbors_.finish(system_, true);
-      log.checkWrites();
-    }
   }
   log.clearProgress();
   neighbors_.finish(system_, true);

@@ -15,9 +15,9 @@
 namespace sph {
 
 namespace {
-// Long enough for /proc/stat's ticks (1/100 s) to resolve a core's share, short enough that a
-// run reacts within a second to a process starting beside it.
-constexpr std::chrono::milliseconds kInterval{500};
+// Long enough for /proc/stat's ticks (1/100 s) to resolve a fifth of a core, short enough that
+// a script of short runs is on the right count after its first fifth of a second.
+constexpr std::chrono::milliseconds kInterval{200};
 // A timing trial of one thread count: long enough for a few dozen short steps.
 constexpr std::chrono::milliseconds kTrial{100};
 // Steps longer than this gain from every thread whatever the barriers cost: no timing trial.

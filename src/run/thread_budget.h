@@ -12,7 +12,7 @@ namespace sph {
 // Other processes. Each step waits for all its threads at every barrier; when another process
 // holds a core, one thread is off the CPU for a scheduler slice at a time while the others
 // spin waiting for it, and two 2-thread runs on 2 cores take several times as long as two
-// 1-thread runs (share/bench/README.md). About every half second the budget measures how busy
+// 1-thread runs (share/bench/README.md). Every fifth of a second the budget measures how busy
 // the CPUs this process may run on were, less its own use, and caps the count at the CPUs
 // left (at least one, at most what was asked for).
 //

@@ -12,6 +12,7 @@
 #include "core/interrupt.h"
 #include "io/path_policy.h"
 #include "parallel/communicator.h"
+#include "parallel/run_agreement.h"
 #include "shell/args.h"
 #include "shell/text_check.h"
 #include "shell/words.h"
@@ -261,7 +262,8 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
     std::vector<std::string> recorded = journaled ? texts : std::vector<std::string>{};
     entry->run(session_, Args(std::move(texts)));
     if (journaled && !session_.restoring()) session_.system().journal.record(recorded);
-    session_.log().checkWrites();
+    // Only rank 0 writes, so only it can fail: every rank stops with it.
+    agreeOnFailure(world(), [&] { session_.log().checkWrites(); });
   } catch (const InputError& e) {
     long column = -1;
     size_t width = 1;

@@ -301,3 +301,29 @@ TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the ru
   }
 }
 #endif
+
+TEST_CASE("mpi: a log that cannot be written stops every rank with one ERROR line", "[mpi]") {
+  // Only rank 0 writes the log, so only it sees the full device: after a command and during a
+  // run alike, every rank must stop with it rather than wait for it in the next exchange.
+  TempDir dir;
+  const std::string scene =
+      "dimension 2\nboundary f f p\nlattice sq 0.01\nregion box block -3 23 -3 23 -0.5 0.5\n"
+      "create_box 1 box\nregion water block 0 20 0 20 INF INF\ncreate_atoms 1 region water\n"
+      "mass * 0.1\nset group all density 1000\n"
+      "pair_style sph wendland 0.013 artVisc 0.1 0 20 1e-6\npair_coeff * *\n"
+      "fix eos all sph/pressure Tait 57143 1000 7\nfix move all nve/sph\ntimestep 1e-5\n";
+  const std::string afterCommand = dir.write("command.sph", "log /dev/full\nprint hello\n");
+  const std::string duringRun = dir.write(
+      "run.sph", scene + "log /dev/full\nthermo 1\nthermo_style custom step ke\nrun 100000\n");
+  for (const std::string& script : {afterCommand, duringRun}) {
+    for (int ranks : {0, 2}) {
+      const auto result = runRanks(ranks, {"-in", script, "-log", "none"}, dir.path());
+      INFO(fmt::format("{} on {} ranks:\n{}\n{}", script, ranks, result.out, result.err));
+      CHECK(!result.timedOut);
+      CHECK(result.status == 1);
+      CHECK(countOf(result.err, "ERROR:") == 1);
+      CHECK(result.err.find("ERROR: log: cannot write '/dev/full': No space left on device") !=
+            std::string::npos);
+    }
+  }
+}
