@@ -73,10 +73,7 @@ void create(Session& session, const Args& args) {
   const auto checkMemory = [&](double count, double pointCopies) {
     const double bytes = count * (pointCopies * sizeof(Vec3) * comm.size() +
                                   static_cast<double>(Particles::bytesPerParticle(s.dimension)));
-    // Rank 0 decides for all, so that every rank refuses or none does.
-    const std::string why = comm.broadcast(
-        memoryRefusal(bytes, fmt::format("{:.0f} particles need", count)).value_or(""));
-    return why.empty() ? std::nullopt : std::optional<std::string>(why);
+    return memoryRefusal(bytes, fmt::format("{:.0f} particles need", count));
   };
   // A lattice is judged by its candidates first (for the whole box they are its points and a
   // few cells more); only when a region's would not fit are the points inside it counted,

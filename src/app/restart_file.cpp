@@ -399,15 +399,15 @@ std::string readWholeFile(const std::string& path) {
                      1);
   }
   // Every rank holds the file whole while its particles are decoded into the stores, which
-  // together take about the file's size. Rank 0 decides for all.
+  // together take about the file's size.
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
   const double fileBytes = error ? 0.0 : static_cast<double>(size);
-  const std::string why = world().broadcast(
-      memoryRefusal(fileBytes * (1.0 + world().size()),
-                    fmt::format("reading '{}' ({}) needs", path, bytesText(fileBytes)))
-          .value_or(""));
-  if (!why.empty()) throw InputError("read_restart: " + why, 1);
+  if (const auto why =
+          memoryRefusal(fileBytes * (1.0 + world().size()),
+                        fmt::format("reading '{}' ({}) needs", path, bytesText(fileBytes)))) {
+    throw InputError("read_restart: " + *why, 1);
+  }
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "parallel/communicator.h"
+
 namespace sph {
 
 namespace {
@@ -57,10 +59,16 @@ std::string bytesText(double bytes) {
 }
 
 std::optional<std::string> memoryRefusal(double bytes, const std::string& what) {
-  const auto available = availableMemory();
-  if (!available || bytes <= available->bytes) return std::nullopt;
-  return fmt::format("{} about {} of memory; this machine has {} available ({})", what,
-                     bytesText(bytes), bytesText(available->bytes), available->source);
+  std::string why;
+  if (world().root()) {
+    const auto available = availableMemory();
+    if (available && bytes > available->bytes) {
+      why = fmt::format("{} about {} of memory; this machine has {} available ({})", what,
+                        bytesText(bytes), bytesText(available->bytes), available->source);
+    }
+  }
+  why = world().broadcast(why);
+  return why.empty() ? std::nullopt : std::optional<std::string>(why);
 }
 
 }  // namespace sph

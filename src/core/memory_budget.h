@@ -18,7 +18,8 @@ std::optional<AvailableMemory> availableMemory();
 // memory; this machine has 23.8 GB available (MemAvailable)".
 // Commands that create or read particles ask this before they allocate, so that a request far
 // beyond the machine is an input error at once rather than a bad_alloc (or the OOM killer)
-// minutes later.
+// minutes later. On several MPI ranks every rank calls it: rank 0's answer is every rank's,
+// so that all refuse or none does.
 std::optional<std::string> memoryRefusal(double bytes, const std::string& what);
 
 // "1.5 GB", "820 MB": bytes for people (powers of 1000, as free -h --si).

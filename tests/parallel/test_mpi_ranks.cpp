@@ -327,3 +327,18 @@ TEST_CASE("mpi: a log that cannot be written stops every rank with one ERROR lin
     }
   }
 }
+
+TEST_CASE("mpi: a request beyond the machine's memory is refused on every rank at once", "[mpi]") {
+  TempDir dir;
+  const std::string script =
+      dir.write("huge.sph",
+                "dimension 2\nboundary f f p\nregion box block 0 1 0 1 -0.5 0.5 units box\n"
+                "create_box 1 box\ncreate_atoms 1 random 900000000 1 NULL\n");
+  const auto result = runRanks(2, {"-in", script, "-log", "none"}, dir.path());
+  INFO(result.out << "\n" << result.err);
+  CHECK(!result.timedOut);
+  CHECK(result.status == 1);
+  CHECK(countOf(result.err, "ERROR:") == 1);
+  CHECK(result.err.find("ERROR: create_atoms: 900000000 particles need about ") !=
+        std::string::npos);
+}
