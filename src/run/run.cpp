@@ -155,12 +155,7 @@ void Runner::step(RunContext& context) {
                     system_.step, timeBefore, system_.dt));
   }
   // Positions change only in initialIntegrate: check them before they are binned.
-  agreeOnFailure(comm, [&] {
-    checkFinite(system_, config_.energy);
-    // The screen's pipe closed or the log's disk is full (seen on rank 0 only): stop here,
-    // agreed with the check above at no extra exchange.
-    if (context.log.writeFailed()) context.log.checkWrites();
-  });
+  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
   bool lost = false;
   agreeOnFailure(comm, [&] {
     lost = removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
@@ -179,8 +174,8 @@ void Runner::step(RunContext& context) {
   }
   agreeOnFailure(comm, [&] {
     checkFinite(system_, config_.energy);
-    // The screen's pipe closed or the log's disk is full (seen on rank 0 only): stop here,
-    // agreed with the check above at no extra exchange.
+    // The screen's pipe closed or the log's disk is full (seen on rank 0 only): the step
+    // stops here, agreed with the finite check at no extra exchange.
     if (context.log.writeFailed()) context.log.checkWrites();
   });
   for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->endOfStep(context); });

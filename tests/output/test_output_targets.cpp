@@ -12,8 +12,6 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "commands/test_session.h"
@@ -74,23 +72,16 @@ std::string firstErrorLine(TestSession& t, const std::string& script) {
   return line.substr(0, line.rfind(" (in.test:"));
 }
 
-std::string contentOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// What the writer puts in a regular file in `folder` (restart files hold the commands, paths
-// included, so the content is compared at the same path); the folder is left empty.
-std::string referenceContent(const Writer& w, const std::string& folder) {
-  fs::create_directories(folder);
+// What the writer puts in a regular file in dir/`folder` (restart files hold the commands,
+// paths included, so the content is compared at the same path); the folder is left empty.
+std::string referenceContent(const Writer& w, const TempDir& dir, const std::string& folder) {
+  fs::create_directories(dir.file(folder));
   {
     TestSession t;
-    REQUIRE(firstErrorLine(t, scriptFor(w, folder)) == "");
+    REQUIRE(firstErrorLine(t, scriptFor(w, dir.file(folder))) == "");
   }
-  const std::string text = contentOf(folder + "/" + w.file);
-  for (const auto& entry : fs::directory_iterator(folder)) fs::remove(entry.path());
+  const std::string text = dir.read(folder + "/" + w.file);
+  for (const auto& entry : fs::directory_iterator(dir.file(folder))) fs::remove(entry.path());
   return text;
 }
 
@@ -137,7 +128,7 @@ TEST_CASE("every writer writes through a symbolic link, relative or absolute", "
       DYNAMIC_SECTION(w.name << (relative ? ", relative link" : ", absolute link")) {
         TempDir dir;
         const std::string folder = dir.file("links");
-        const std::string expected = referenceContent(w, folder);
+        const std::string expected = referenceContent(w, dir, "links");
         fs::create_directories(dir.file("data"));
         const fs::path link = folder + "/" + w.file;
         const fs::path target =
@@ -147,7 +138,7 @@ TEST_CASE("every writer writes through a symbolic link, relative or absolute", "
         REQUIRE(firstErrorLine(t, scriptFor(w, folder)) == "");
         CHECK(fs::is_symlink(fs::symlink_status(link)));
         CHECK(fs::read_symlink(link) == target);
-        CHECK(contentOf(dir.file("data/target")) == expected);
+        CHECK(dir.read("data/target") == expected);
       }
     }
   }
@@ -160,7 +151,7 @@ TEST_CASE("every writer writes a FIFO's reader the whole content, or names a FIF
     DYNAMIC_SECTION(w.name) {
       TempDir dir;
       const std::string folder = dir.file("out");
-      const std::string expected = referenceContent(w, folder);
+      const std::string expected = referenceContent(w, dir, "out");
       const std::string fifo = folder + "/" + w.file;
       REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
       {
