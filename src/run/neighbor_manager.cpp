@@ -136,7 +136,7 @@ void NeighborManager::rebuild(System& system) {
 }
 
 double NeighborManager::candidatePairs() const {
-  return static_cast<double>(pairsUseList_ ? list_.pairs() : ranges_.candidates());
+  return static_cast<double>(pairsUseList_ ? list_.pairs() : ranges_.clusters().tilePairs());
 }
 
 bool NeighborManager::due(const System& system) const {

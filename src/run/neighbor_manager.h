@@ -15,10 +15,10 @@ namespace sph {
 // N delay M check yes|no: with check, only when some particle has moved more than half the
 // skin since the last build). A rebuild wraps periodic coordinates, shrink-wraps `s`
 // boundaries, reorders the owned particles by cell for memory locality, makes the periodic
-// ghosts and, at cutoff 2h + skin, sorts the candidate runs that the pair loop reads and, only
+// ghosts and, at cutoff 2h + skin, builds the cluster pairs that the pair loop reads and, only
 // where the scene needs it, the index list: for fixes that read neighbours (summation density,
-// Shepard, shifting) and for type pairs that do not interact (pair_coeff), which runs cannot
-// leave out. The positions and step of the last build live in System::lastBuild, so that
+// Shepard, shifting) and for type pairs that do not interact (pair_coeff), which cluster pairs
+// cannot leave out. The positions and step of the last build live in System::lastBuild, so that
 // they outlast the run.
 class NeighborManager {
  public:

@@ -61,24 +61,25 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     needs.diffusion = true;
   }
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
-  // A run of the gather loop rounded up to whole vectors reads at most kLanes - 1 entries past
-  // the particles; the half-run loop stops at each run's end.
-  const bool halfRuns = ranges && P.ghosts() == 0;
+  // The cluster traversal reads whole windows of ClusterPairs::kClusterSize entries, ending at
+  // the last entry at the latest: a scene with fewer particles gets padding entries.
+  const size_t minimum = ClusterPairs::kClusterSize;
+  const size_t padding = ranges && P.size() < minimum ? minimum - P.size() : 0;
   arrays.pack(P, dimension, needs, ranges && !ranges->identityOrder() ? &ranges->order() : nullptr,
-              ranges && !halfRuns ? 8 : 0);
-  if (halfRuns) {
-    // Where the sorted order is the particles' own (the rebuild sorts the store, so it is
-    // unless a scene has ghosts), the loop sums straight into f, dρ/dt and de/dt, which it
-    // overwrites anyway: no arrays of its own. Otherwise arrays sized for the fields this
-    // scene sums, so that a 2D scene holds no z and no unused field.
-    const bool inPlace = ranges->identityOrder();
+              padding);
+  if (ranges) {
+    // Where the sorted order is the particles' own and there are no ghosts (the rebuild sorts
+    // the store, so that is so unless a scene has ghosts), the loop sums straight into f, dρ/dt
+    // and de/dt, which it overwrites anyway: no arrays of its own. Otherwise arrays sized for
+    // the fields this scene sums, so that a 2D scene holds no z and no unused field.
+    const bool inPlace = ranges->identityOrder() && P.ghosts() == 0 && padding == 0;
     const auto f = P.f.pointers();
     const auto sums = [&](int field, bool used, double* own) {
       std::vector<double>& sorted = arrays.reactions[static_cast<size_t>(field)];
       if (!used || inPlace) std::vector<double>().swap(sorted);
       if (!used) return static_cast<double*>(nullptr);
       if (inPlace) return own;
-      sorted.resize(P.size());
+      sorted.resize(P.size() + padding);
       return sorted.data();
     };
     data.reactions =
@@ -88,8 +89,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
-    const Traversal traversal =
-        !ranges ? Traversal::List : (halfRuns ? Traversal::HalfRuns : Traversal::Runs);
+    const Traversal traversal = ranges ? Traversal::Clusters : Traversal::List;
     selectLoop<Kernel>(traversal, terms)(data);
   });
 }

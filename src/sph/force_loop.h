@@ -22,7 +22,7 @@ namespace sph {
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP, PairArrays& arrays);
-// The same over sorted runs of candidates instead of an index list (all type pairs interact).
+// The same over cluster pairs instead of an index list (all type pairs interact).
 void computePairForces(Particles& particles, const NeighborRanges& ranges,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP, PairArrays& arrays);

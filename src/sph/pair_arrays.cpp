@@ -27,6 +27,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   constexpr double kFar = 1e30;
   const auto px = P.x.pointers(), pv = P.v.pointers();
   view = View{};
+  view.entries = static_cast<std::int64_t>(total);
   for (int d = 0; d < 3; ++d) {
     if (inPlace || d >= dimension) release(x[d]);
     if (inPlace || d >= dimension || !needs.velocity) release(v[d]);

@@ -18,6 +18,7 @@ struct PairArrays {
     const double* v[3] = {nullptr, nullptr, nullptr};
     const double *rho = nullptr, *mass = nullptr, *pOverRho2 = nullptr, *tensileR = nullptr,
                  *soundSpeed = nullptr, *volume = nullptr;
+    std::int64_t entries = 0;  // readable entries of each array, padding included
   };
   View view;
   std::array<std::vector<double>, 3> x, v;

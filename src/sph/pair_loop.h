@@ -26,18 +26,18 @@ enum Term : unsigned {
   kAllTerms = 1u << 6,
 };
 
-// Where the half-pair loop adds each pair's reaction: one entry per sorted position.
+// Where the cluster traversal sums f/m, dρ/dt and de/dt: one entry per sorted position.
 struct Reactions {
   double *f0, *f1, *f2, *drho, *de;
 };
 
-// Either neighbour structure: the index list (type-filtered scenes) or the sorted runs.
+// Either neighbour structure: the index list (type-filtered scenes) or the cluster pairs.
 struct LoopData {
   const PairArrays& A;
   const NeighborList* list;
   const NeighborRanges* ranges;
   Particles& P;         // receives f, drho and de of the owned particles
-  Reactions reactions;  // the half-pair loop's sums (sorted order)
+  Reactions reactions;  // the cluster traversal's sums (sorted order)
   double h;
   // artVisc
   double alpha, beta, cab, eta2;
@@ -51,7 +51,7 @@ struct LoopData {
 
 using LoopFunction = void (*)(const LoopData&);
 
-enum class Traversal { List, Runs, HalfRuns };
+enum class Traversal { List, Clusters };
 
 // The loop for (Kernel, traversal, terms): a table lookup in the kernel's translation unit.
 template <typename Kernel>

@@ -1,9 +1,10 @@
 #pragma once
-// The pair loop itself: its terms and its three traversals, included only by the translation
+// The pair loop itself: its terms and its two traversals, included only by the translation
 // units that instantiate it (pair_loop_*.cpp, one per kernel and dimension).
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "sph/pair_loop.h"
@@ -15,13 +16,10 @@ struct Sums {
 };
 
 // The pair terms of one scene with everything they read hoisted: the array pointers and the
-// constants. `pair` is one pair's contribution; sumList and sumRuns add a centre particle's
-// pairs over either neighbour structure. A run includes the centre particle itself, whose
-// x_ab = 0 and v_ab = 0 make every term zero. The neighbour loop is written for the compiler's
-// vectoriser: plain doubles from separate arrays, no branches (a pair beyond 2h, or a masked lane,
-// gets F = 0 and contributes nothing; approaching/receding is a select) and sums as OpenMP simd
-// reductions. Each owned particle sums over all its neighbours and writes only itself, so threads
-// never race and the result does not depend on the thread count.
+// constants. `pieces` is one pair's contribution; sumList adds a centre particle's pairs over
+// an index list, and sumCluster an i-cluster's over its cluster pairs. The lanes are written for
+// the compiler's vectoriser: plain doubles from separate arrays, no branches (a pair beyond 2h,
+// or a masked lane, gets F = 0 and contributes nothing; approaching/receding is a select).
 template <typename Kernel, unsigned Terms>
 class PairTerms {
  public:
@@ -91,8 +89,10 @@ class PairTerms {
     const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
     const double r = std::sqrt(r2);
     const bool inside = valid & (r2 < cut2);
-    // ∇_a W_ab = F x_ab.
-    const double F = inside ? kernel.gradFactorInside(r) : 0.0;
+    // ∇_a W_ab = F x_ab. Computed for every lane and then selected, so that the kernel's
+    // constants are not loads under a mask (which keeps GCC from vectorising).
+    const double gradFactor = kernel.gradFactorInside(r);
+    const double F = inside ? gradFactor : 0.0;
     double scalar = a.pr + pr[b];
     double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
     if constexpr (needVelocity) {
@@ -121,7 +121,8 @@ class PairTerms {
     if constexpr (tensCorr) {
       // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
       // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
-      const double f = inside ? kernel.WInside(r) * invWdp : 0.0;
+      const double w = kernel.WInside(r) * invWdp;
+      const double f = inside ? w : 0.0;
       const double fSquared = f * f;
       scalar += (a.R + R[b]) * fSquared * fSquared;
     }
@@ -165,84 +166,124 @@ class PairTerms {
     sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
   }
 
-  // Over sorted runs: unit-stride loads. With AVX-512 each run is rounded up to whole vectors
-  // of kLanes with the lanes past its end masked (the arrays carry padding entries at the
-  // end), so there is no scalar remainder loop (masked lanes are nearly free there). Without
-  // AVX-512, where vectors hold 2 or 4 doubles and a select computes both sides, rounding up
-  // to 8 wastes lanes: each run ends at its last candidate and the compiler adds the
-  // remainder (on AMD Zen 1, 1.14 times faster per step with ghosts).
-#if defined(__AVX512F__)
-  static constexpr std::int64_t kLanes = 8;
-#else
-  static constexpr std::int64_t kLanes = 1;
-#endif
-  [[gnu::always_inline]] void sumRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
-                                      Sums& sums) const {
-    const Centre ca = centre(a);
-    for (int r = 0; r < runs; ++r) {
-      const std::int64_t start = run[r].start, length = run[r].length;
-      const std::int64_t count = (length + kLanes - 1) / kLanes * kLanes;
-      double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
-#pragma omp simd reduction(+ : f0, f1, f2, drho, de)
-      for (std::int64_t k = 0; k < count; ++k) {
-        const Sums p = pair(ca, start + k, kLanes == 1 || k < length);
-        f0 += p.f0, f1 += p.f1, f2 += p.f2, drho += p.drho, de += p.de;
-      }
-      sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
-    }
-  }
-
-  // Newton's third law over sorted runs: the centre (sorted position a) visits only the
-  // candidates after it, so each pair is evaluated once, and adds the pair's share of the
-  // other particle into `out` at its position. Those positions lie in a's own column or in
-  // later neighbouring columns (NeighborRanges::columnsByColour). Unlike sumRuns, the loop
-  // stops at the run's end and leaves the remainder to the compiler: entries past the end may
-  // belong to a column that another thread is writing, so they must not be stored to, even
-  // with zero, and masked stores cost more than the remainder (on AMD Zen 1, without
-  // AVX-512, the whole step took 1.45 times as long with them). The centre's own sums go to
-  // out at a when it is done.
-  [[gnu::always_inline]] void sumHalfRuns(std::int64_t a, const NeighborRanges::Run* run, int runs,
-                                          const Reactions& out) const {
-    const Centre ca = centre(a);
-    double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
-    for (int r = 0; r < runs; ++r) {
-      const std::int64_t begin = std::max<std::int64_t>(run[r].start, a + 1);
-      const std::int64_t length = static_cast<std::int64_t>(run[r].start) + run[r].length - begin;
-      if (length <= 0) continue;
-      double* const o0 = out.f0 + begin;
-      double* const o1 = out.f1 + begin;
-      double* const o2 = z ? out.f2 + begin : nullptr;
-      double* const oRho = continuity || diffusion ? out.drho + begin : nullptr;
-      double* const oE = energy ? out.de + begin : nullptr;
-#pragma omp simd reduction(+ : f0, f1, f2, drho, de)
-      for (std::int64_t k = 0; k < length; ++k) {
-        const std::int64_t b = begin + k;
-        const Pieces p = pieces(ca, b, true);
+  // A tile of the cluster-pair traversal (ClusterPairs): the centres of one i-cluster, at sorted
+  // positions iStart .. iStart + iLength - 1, against the kTile entries of a j-cluster's window
+  // starting at `window`, of which lanes lo .. hi - 1 are the j-cluster. The j values are loaded
+  // as whole vectors once per centre and every lane is a pair (masked beyond 2h, outside the
+  // cluster, and with Newton's third law where b <= a), so no lane is left to a scalar
+  // remainder. The centres' sums stay in one vector of lanes per field (ClusterSums), reduced
+  // once per i-cluster; with Newton the j reactions are summed over the centres in registers and
+  // added to `out` once per tile.
+  static constexpr int kTile = ClusterPairs::kClusterSize;
+  struct ClusterSums {
+    double f0[kTile][kTile], f1[kTile][kTile], f2[kTile][kTile], drho[kTile][kTile],
+        de[kTile][kTile];
+  };
+  template <bool Newton>
+  [[gnu::always_inline]] void tile(const Centre* centres, std::int64_t iStart, int iLength,
+                                   std::int64_t window, std::int64_t lo, std::int64_t hi,
+                                   ClusterSums& acc, const Reactions& out) const {
+    constexpr bool density = continuity || diffusion;
+    double r0[kTile] = {}, r1[kTile] = {}, r2[kTile] = {}, rRho[kTile] = {}, rE[kTile] = {};
+    for (int i = 0; i < iLength; ++i) {
+      const Centre& ca = centres[i];
+      const std::int64_t a = iStart + i;
+      double *const s0 = acc.f0[i], *const s1 = acc.f1[i], *const s2 = acc.f2[i],
+                    *const sRho = acc.drho[i], *const sE = acc.de[i];
+#pragma omp simd simdlen(kTile)
+      for (std::int64_t k = 0; k < kTile; ++k) {
+        const std::int64_t b = window + k;
+        const bool valid = (k >= lo) & (k < hi) & (!Newton | (b > a));
+        const Pieces p = pieces(ca, b, valid);
         const double mb = mass[b];
-        f0 += mb * p.s0, f1 += mb * p.s1;
-        if constexpr (z) f2 += mb * p.s2;
+        s0[k] += mb * p.s0, s1[k] += mb * p.s1;
+        if constexpr (z) s2[k] += mb * p.s2;
         double rhoA = 0.0, rhoB = 0.0;
         if constexpr (continuity) rhoA += mb * p.continuity, rhoB += ca.mass * p.continuity;
         if constexpr (diffusion) rhoA += p.diffusion * volume[b], rhoB -= p.diffusion * ca.volume;
-        if constexpr (continuity || diffusion) drho += rhoA;
-        if constexpr (energy) de += mb * p.energyA;
-        o0[k] -= ca.mass * p.s0, o1[k] -= ca.mass * p.s1;
-        if constexpr (z) o2[k] -= ca.mass * p.s2;
-        if constexpr (continuity || diffusion) oRho[k] += rhoB;
-        if constexpr (energy) oE[k] += ca.mass * p.energyB;
+        if constexpr (density) sRho[k] += rhoA;
+        if constexpr (energy) sE[k] += mb * p.energyA;
+        if constexpr (Newton) {
+          r0[k] -= ca.mass * p.s0, r1[k] -= ca.mass * p.s1;
+          if constexpr (z) r2[k] -= ca.mass * p.s2;
+          if constexpr (density) rRho[k] += rhoB;
+          if constexpr (energy) rE[k] += ca.mass * p.energyB;
+        }
       }
     }
-    out.f0[a] += f0, out.f1[a] += f1;
-    if constexpr (z) out.f2[a] += f2;
-    if constexpr (continuity || diffusion) out.drho[a] += drho;
-    if constexpr (energy) out.de[a] += de;
+    if constexpr (Newton) {
+      // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
+      for (int k = lo; k < hi; ++k) {
+        const std::int64_t b = window + k;
+        out.f0[b] += r0[k], out.f1[b] += r1[k];
+        if constexpr (z) out.f2[b] += r2[k];
+        if constexpr (density) out.drho[b] += rRho[k];
+        if constexpr (energy) out.de[b] += rE[k];
+      }
+    }
   }
 
-  // Writes the half-pair sums of owned particle i, whose sorted position is a.
-  void storeReactions(Particles& P, size_t i, std::int64_t a, const Reactions& s) const {
-    P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
-    if constexpr (continuity || diffusion) P.drho[i] = s.drho[a];
-    if constexpr (energy) P.de[i] = s.de[a];
+  // All tiles of i-cluster c; adds its centres' sums to `out`. `entries` is how many entries
+  // the arrays hold (at least kTile): a j-cluster at the very end is read through a window
+  // shifted back so that it ends there.
+  void sumCluster(const ClusterPairs& pairs, const ClusterPairs::Chunk& chunk, std::uint32_t c,
+                  std::int64_t entries, const Reactions& out) const {
+    constexpr bool density = continuity || diffusion;
+    const std::int64_t iStart = pairs.clusterStart(c);
+    const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
+    Centre centres[kTile];
+    for (int i = 0; i < iLength; ++i) centres[i] = centre(iStart + i);
+    ClusterSums acc;
+    for (int i = 0; i < iLength; ++i) {
+      for (int k = 0; k < kTile; ++k) {
+        acc.f0[i][k] = 0.0, acc.f1[i][k] = 0.0;
+        if constexpr (z) acc.f2[i][k] = 0.0;
+        if constexpr (density) acc.drho[i][k] = 0.0;
+        if constexpr (energy) acc.de[i][k] = 0.0;
+      }
+    }
+    const auto run = [&](std::uint32_t t, auto newton) {
+      const std::uint32_t j = chunk.tiles[t];
+      const std::int64_t start = pairs.clusterStart(j);
+      const std::int64_t window = std::min(start, entries - kTile);
+      const int lo = static_cast<int>(start - window);
+      const int hi = lo + static_cast<int>(pairs.clusterStart(j + 1) - start);
+      tile<decltype(newton)::value>(centres, iStart, iLength, window, lo, hi, acc, out);
+    };
+    for (std::uint32_t t = pairs.tileBegin(c); t < pairs.newtonEnd(c); ++t) {
+      run(t, std::true_type{});
+    }
+    for (std::uint32_t t = pairs.newtonEnd(c); t < pairs.tileEnd(c); ++t) {
+      run(t, std::false_type{});
+    }
+    for (int i = 0; i < iLength; ++i) {
+      const std::int64_t a = iStart + i;
+      double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+      for (int k = 0; k < kTile; ++k) {
+        f0 += acc.f0[i][k], f1 += acc.f1[i][k];
+        if constexpr (z) f2 += acc.f2[i][k];
+        if constexpr (density) drho += acc.drho[i][k];
+        if constexpr (energy) de += acc.de[i][k];
+      }
+      out.f0[a] += f0, out.f1[a] += f1;
+      if constexpr (z) out.f2[a] += f2;
+      if constexpr (density) out.drho[a] += drho;
+      if constexpr (energy) out.de[a] += de;
+    }
+  }
+
+  // Writes the sums of the owned particles among sorted positions s0 .. s1 - 1 (`order` maps
+  // a sorted position to its particle; in place, the sums are f/m, dρ/dt, de/dt of P itself).
+  void storeSorted(Particles& P, const std::uint32_t* order, std::int64_t s0, std::int64_t s1,
+                   const Reactions& s) const {
+    const size_t owned = P.owned();
+    for (std::int64_t a = s0; a < s1; ++a) {
+      const size_t i = order[a];
+      if (i >= owned) continue;
+      P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
+      if constexpr (continuity || diffusion) P.drho[i] = s.drho[a];
+      if constexpr (energy) P.de[i] = s.de[a];
+    }
   }
 
   // Writes the sums of owned particle i, whose arrays entry is a.
@@ -277,70 +318,43 @@ void listLoop(const LoopData& d) {
   }
 }
 
-// Over the sorted runs: unit-stride loads.
+// Over cluster pairs (ClusterPairs): each chunk by one thread, in sorted order, with Newton's
+// third law inside it, so chunks need no barrier between them and the result does not depend on
+// the thread count. Ghosts take part as j particles (and as i particles only for the shares of
+// owned partners); their own sums are never stored.
 template <typename Kernel, unsigned Terms>
-void rangeLoop(const LoopData& d) {
+void clusterLoop(const LoopData& d) {
   const PairTerms<Kernel, Terms> terms(d);
-  const NeighborRanges& ranges = *d.ranges;
-  const int runs = ranges.runsPerParticle();
-  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
-#pragma omp parallel for schedule(dynamic, 256) firstprivate(terms)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const std::int64_t a = ranges.sortedIndex(i);
-    Sums sums;
-    terms.sumRuns(a, ranges.runs(i), runs, sums);
-    terms.store(d.P, i, a, sums);
-  }
-}
-
-// Over the sorted runs with Newton's third law: each pair once, its reaction added to the
-// later particle. The columns of one colour run in parallel, the colours one after another,
-// and each column in sorted order by one thread, so the order of every sum, and the result,
-// does not depend on the thread count. Only without ghosts: a ghost's share would belong to
-// its source, and a pair with a ghost would also be met from the other side of the box.
-template <typename Kernel, unsigned Terms>
-void halfRangeLoop(const LoopData& d) {
-  const PairTerms<Kernel, Terms> terms(d);
-  const NeighborRanges& ranges = *d.ranges;
+  const ClusterPairs& pairs = d.ranges->clusters();
   const Reactions out = d.reactions;
-  const int runs = ranges.runsPerParticle();
-  const std::uint32_t* order = ranges.order().data();
-  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+  const std::uint32_t* order = d.ranges->order().data();
+  const std::int64_t entries = d.A.view.entries;
   constexpr bool z = PairTerms<Kernel, Terms>::z;
   constexpr bool density = (Terms & kContinuity) || (Terms & kDiffusion);
   constexpr bool energy = Terms & kEnergy;
-#pragma omp parallel firstprivate(terms)
-  {
-#pragma omp for schedule(static)
-    for (std::int64_t a = 0; a < n; ++a) {
+  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
+#pragma omp parallel for schedule(dynamic, 1) firstprivate(terms)
+  for (std::int64_t k = 0; k < chunks; ++k) {
+    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(k)];
+    const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
+    const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
+    for (std::int64_t a = s0; a < s1; ++a) {
       out.f0[a] = 0.0, out.f1[a] = 0.0;
       if constexpr (z) out.f2[a] = 0.0;
       if constexpr (density) out.drho[a] = 0.0;
       if constexpr (energy) out.de[a] = 0.0;
     }
-    for (const std::vector<std::uint32_t>& columns : ranges.columnsByColour()) {
-      const std::int64_t count = static_cast<std::int64_t>(columns.size());
-#pragma omp for schedule(dynamic, 1)
-      for (std::int64_t j = 0; j < count; ++j) {
-        const std::int64_t end = ranges.columnStart(columns[j] + 1);
-        for (std::int64_t a = ranges.columnStart(columns[j]); a < end; ++a) {
-          terms.sumHalfRuns(a, ranges.runs(order[a]), runs, out);
-        }
-      }
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      terms.sumCluster(pairs, chunk, c, entries, out);
     }
-#pragma omp for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      terms.storeReactions(d.P, static_cast<size_t>(i), ranges.sortedIndex(i), out);
-    }
+    terms.storeSorted(d.P, order, s0, s1, out);
   }
 }
 
 template <typename Kernel, Traversal T, size_t... I>
 constexpr std::array<LoopFunction, kAllTerms> loopTable(std::index_sequence<I...>) {
-  if constexpr (T == Traversal::HalfRuns) {
-    return {&halfRangeLoop<Kernel, static_cast<unsigned>(I)>...};
-  } else if constexpr (T == Traversal::Runs) {
-    return {&rangeLoop<Kernel, static_cast<unsigned>(I)>...};
+  if constexpr (T == Traversal::Clusters) {
+    return {&clusterLoop<Kernel, static_cast<unsigned>(I)>...};
   } else {
     return {&listLoop<Kernel, static_cast<unsigned>(I)>...};
   }
@@ -350,17 +364,13 @@ template <typename Kernel>
 LoopFunction selectLoop(Traversal traversal, unsigned terms) {
   static constexpr auto list =
       loopTable<Kernel, Traversal::List>(std::make_index_sequence<kAllTerms>{});
-  static constexpr auto runs =
-      loopTable<Kernel, Traversal::Runs>(std::make_index_sequence<kAllTerms>{});
-  static constexpr auto half =
-      loopTable<Kernel, Traversal::HalfRuns>(std::make_index_sequence<kAllTerms>{});
+  static constexpr auto clusters =
+      loopTable<Kernel, Traversal::Clusters>(std::make_index_sequence<kAllTerms>{});
   switch (traversal) {
     case Traversal::List:
       return list[terms];
-    case Traversal::Runs:
-      return runs[terms];
-    case Traversal::HalfRuns:
-      return half[terms];
+    case Traversal::Clusters:
+      return clusters[terms];
   }
   return nullptr;
 }

@@ -1,0 +1,141 @@
+#include "neighbor/cluster_pairs.h"
+
+#include <algorithm>
+#include <array>
+
+namespace sph {
+
+namespace {
+// Chunks hold whole columns and about 1/kChunks of the particles each, but at least
+// kMinChunk: enough chunks to share among threads, few enough that the pairs met from both
+// sides (those across chunk borders) stay a small part of the work.
+constexpr size_t kChunks = 32;
+constexpr size_t kMinChunk = 1024;
+
+struct Bounds {
+  std::array<double, 3> lo, hi;
+};
+
+// The squared distance between two boxes (0 where they overlap).
+double gap2(const Bounds& a, const Bounds& b, int dimension) {
+  double sum = 0.0;
+  for (int d = 0; d < dimension; ++d) {
+    const double g = std::max({0.0, b.lo[d] - a.hi[d], a.lo[d] - b.hi[d]});
+    sum += g * g;
+  }
+  return sum;
+}
+}  // namespace
+
+void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension, double cutoff) {
+  const auto& dims = grid.dims();
+  const auto& start = grid.start();
+  const std::vector<std::uint32_t>& order = grid.order();
+  const size_t columns = static_cast<size_t>(dims[1]) * dims[2];
+  const auto columnBegin = [&](size_t column) { return start[column * dims[0]]; };
+
+  // Clusters: each column cut into runs of kClusterSize positions, the last one shorter.
+  std::vector<std::uint32_t> firstCluster(columns + 1);
+  clusterStart_.clear();
+  for (size_t column = 0; column < columns; ++column) {
+    firstCluster[column] = static_cast<std::uint32_t>(clusterStart_.size());
+    for (std::uint32_t s = columnBegin(column); s < columnBegin(column + 1); s += kClusterSize) {
+      clusterStart_.push_back(s);
+    }
+  }
+  firstCluster[columns] = static_cast<std::uint32_t>(clusterStart_.size());
+  const size_t count = clusterStart_.size();
+  clusterStart_.push_back(static_cast<std::uint32_t>(order.size()));
+  std::vector<std::uint32_t> columnOf(count);
+  for (size_t column = 0; column < columns; ++column) {
+    std::fill(columnOf.begin() + firstCluster[column], columnOf.begin() + firstCluster[column + 1],
+              static_cast<std::uint32_t>(column));
+  }
+
+  std::vector<Bounds> bounds(count);
+  hasOwned_.assign(count, 0);
+  const std::int64_t clusters = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t c = 0; c < clusters; ++c) {
+    Bounds& b = bounds[static_cast<size_t>(c)];
+    b.lo.fill(0.0), b.hi.fill(0.0);
+    for (std::uint32_t s = clusterStart_[c]; s < clusterStart_[c + 1]; ++s) {
+      const Vec3& x = P.x[order[s]];
+      for (int d = 0; d < dimension; ++d) {
+        b.lo[d] = s == clusterStart_[c] ? x[d] : std::min(b.lo[d], x[d]);
+        b.hi[d] = s == clusterStart_[c] ? x[d] : std::max(b.hi[d], x[d]);
+      }
+      if (order[s] < P.owned()) hasOwned_[static_cast<size_t>(c)] = 1;
+    }
+  }
+
+  // Chunks of whole columns.
+  chunks_.clear();
+  const size_t target = std::max(kMinChunk, order.size() / kChunks);
+  std::uint32_t chunkFirst = 0;
+  for (size_t column = 0; column < columns; ++column) {
+    const size_t held = columnBegin(column + 1) - clusterStart_[chunkFirst];
+    if (held >= target || column + 1 == columns) {
+      Chunk chunk;
+      chunk.firstCluster = chunkFirst, chunk.endCluster = firstCluster[column + 1];
+      if (chunk.endCluster > chunk.firstCluster) chunks_.push_back(std::move(chunk));
+      chunkFirst = firstCluster[column + 1];
+    }
+  }
+  std::vector<std::uint32_t> chunkOf(count);
+  for (size_t k = 0; k < chunks_.size(); ++k) {
+    std::fill(chunkOf.begin() + chunks_[k].firstCluster, chunkOf.begin() + chunks_[k].endCluster,
+              static_cast<std::uint32_t>(k));
+  }
+
+  tileBegin_.assign(count, 0), newtonEnd_.assign(count, 0), tileEnd_.assign(count, 0);
+  const double cut2 = cutoff * cutoff;
+  const int zReach = dimension == 3 ? 1 : 0;
+  const std::int64_t chunkCount = static_cast<std::int64_t>(chunks_.size());
+  std::uint64_t tiles = 0, pairs = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : tiles, pairs)
+  for (std::int64_t k = 0; k < chunkCount; ++k) {
+    Chunk& chunk = chunks_[static_cast<size_t>(k)];
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      const Bounds& box = bounds[c];
+      const int y = static_cast<int>(columnOf[c] % dims[1]);
+      const int z = static_cast<int>(columnOf[c] / dims[1]);
+      const int b0 = grid.cellOf(box.lo[0] - cutoff, 0), b1 = grid.cellOf(box.hi[0] + cutoff, 0);
+      const std::uint32_t iLength = clusterStart_[c + 1] - clusterStart_[c];
+      tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
+      others.clear();
+      for (int dz = -zReach; dz <= zReach; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int cy = y + dy, cz = z + dz;
+          if (cy < 0 || cy >= dims[1] || cz < 0 || cz >= dims[2]) continue;
+          const size_t column = static_cast<size_t>(cz) * dims[1] + cy;
+          const std::uint32_t first = start[grid.index(b0, cy, cz)];
+          const std::uint32_t last = start[grid.index(b1, cy, cz) + 1];
+          if (first == last) continue;
+          const std::uint32_t j0 =
+              firstCluster[column] + (first - columnBegin(column)) / kClusterSize;
+          const std::uint32_t j1 =
+              firstCluster[column] + (last - 1 - columnBegin(column)) / kClusterSize;
+          for (std::uint32_t j = j0; j <= j1; ++j) {
+            if (gap2(box, bounds[j], dimension) >= cut2) continue;
+            const bool sameChunk = chunkOf[j] == static_cast<std::uint32_t>(k);
+            // A cluster of ghosts only keeps no sums: it is met only for its owned partners'
+            // shares, which Newton's third law gives them.
+            if (!hasOwned_[c] && (!sameChunk || !hasOwned_[j])) continue;
+            if (sameChunk && (j < c || (j == c && iLength < 2))) continue;
+            (sameChunk ? chunk.tiles : others).push_back(j);
+            ++tiles;
+            pairs += static_cast<std::uint64_t>(iLength) * kClusterSize;
+          }
+        }
+      }
+      newtonEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
+      chunk.tiles.insert(chunk.tiles.end(), others.begin(), others.end());
+      tileEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
+    }
+  }
+  tileCount_ = tiles, tilePairs_ = pairs;
+}
+
+}  // namespace sph

@@ -1,0 +1,62 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "neighbor/cell_grid.h"
+#include "particles/particles.h"
+
+namespace sph {
+
+// Neighbour candidates as pairs of small clusters, after the cluster-pair scheme of GROMACS
+// (Páll & Hess 2013, Comput. Phys. Commun. 184:2641). The sorted order of NeighborRanges is cut
+// into clusters of up to kClusterSize consecutive positions within one column (stripe), which
+// are spatially compact because a column is one cutoff across and sorted by x. Every pair of
+// clusters whose bounding boxes lie within the cutoff is a tile: the pair loop computes a whole
+// i-cluster × j-cluster tile with the j-cluster's particles in the lanes of one vector, so the
+// lanes stay full whatever the lengths of the candidate runs, and masks the pairs beyond 2h.
+//
+// Threads and Newton's third law: the columns are grouped into chunks fixed by the scene (never
+// by the thread count). Within a chunk each pair of particles is met once, from the earlier
+// cluster, and its reaction is added to the later one; a pair whose clusters lie in different
+// chunks is met from both sides, each adding only its own share. So one thread can own a chunk
+// outright, chunks need no barriers between them, and every sum is taken in an order that does
+// not depend on the thread count.
+class ClusterPairs {
+ public:
+  static constexpr int kClusterSize = 8;
+
+  // `order` sorts the particles (owned and ghosts) by the cells of `grid`, whose cells are one
+  // cutoff (or more) across in y (and z) and whose columns are the runs of cells along x.
+  void build(const Particles& particles, const CellGrid& grid, int dimension, double cutoff);
+
+  size_t clusters() const { return clusterStart_.size() - 1; }
+  // Cluster c holds sorted positions clusterStart(c) .. clusterStart(c + 1) - 1.
+  std::uint32_t clusterStart(size_t c) const { return clusterStart_[c]; }
+  // Whether cluster c holds an owned particle (a cluster of ghosts only never keeps its sums).
+  bool hasOwned(size_t c) const { return hasOwned_[c] != 0; }
+
+  struct Chunk {
+    std::uint32_t firstCluster, endCluster;
+    std::vector<std::uint32_t> tiles;  // j-clusters, per i-cluster (see below)
+  };
+  const std::vector<Chunk>& chunks() const { return chunks_; }
+  // The tiles of i-cluster c within its chunk's `tiles`: [tileBegin, newtonEnd) are j-clusters
+  // of the same chunk at or after c (Newton's third law; the pairs b > a of the tile), and
+  // [newtonEnd, tileEnd) are j-clusters of other chunks (only c's own share).
+  std::uint32_t tileBegin(size_t c) const { return tileBegin_[c]; }
+  std::uint32_t newtonEnd(size_t c) const { return newtonEnd_[c]; }
+  std::uint32_t tileEnd(size_t c) const { return tileEnd_[c]; }
+
+  // Tiles, and the pairs they compute (i particles × kClusterSize lanes, masked ones included).
+  std::uint64_t tiles() const { return tileCount_; }
+  std::uint64_t tilePairs() const { return tilePairs_; }
+
+ private:
+  std::vector<std::uint32_t> clusterStart_;
+  std::vector<std::uint8_t> hasOwned_;
+  std::vector<std::uint32_t> tileBegin_, newtonEnd_, tileEnd_;
+  std::vector<Chunk> chunks_;
+  std::uint64_t tileCount_ = 0, tilePairs_ = 0;
+};
+
+}  // namespace sph

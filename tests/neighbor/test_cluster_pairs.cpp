@@ -1,0 +1,177 @@
+// The cluster pairs give every particle each pair within the cutoff exactly once, and the pair
+// loop over them gives the forces of the loop over the index list, on any thread count.
+#include <omp.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
+#include "sph/force_loop.h"
+
+using namespace sph;
+
+namespace {
+// A jittered lattice patch with random velocities, densities and pressures (some negative).
+Particles randomPatch(int dimension, int perSide, double dx, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx), unit(-1.0, 1.0);
+  Particles P;
+  const int nz = dimension == 3 ? perSide : 1;
+  std::int64_t id = 1;
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < perSide; ++j) {
+      for (int i = 0; i < perSide; ++i) {
+        Vec3 x(i * dx + jitter(random), j * dx + jitter(random),
+               dimension == 3 ? k * dx + jitter(random) : 0.0);
+        const size_t a = P.addOwned(id++, 1, x, 1e-3 * (1.0 + 0.1 * unit(random)),
+                                    1000.0 * (1.0 + 0.01 * unit(random)));
+        P.v[a] = Vec3(unit(random), unit(random), dimension == 3 ? unit(random) : 0.0);
+        P.p[a] = 500.0 * unit(random);
+        P.soundSpeed[a] = 20.0 + unit(random);
+      }
+    }
+  }
+  return P;
+}
+// Images of the lowest rows above the top, as a periodic y boundary makes them.
+void addGhosts(Particles& P, int perSide, double dx) {
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.x[i][1] < 3.0 * dx) P.addGhost(i, Vec3(0.0, perSide * dx, 0.0));
+  }
+  P.refreshGhosts();
+}
+}  // namespace
+
+TEST_CASE("cluster pairs give every owned particle each neighbour's share exactly once",
+          "[neighbor]") {
+  for (int dimension : {2, 3}) {
+    for (bool ghosts : {false, true}) {
+      INFO(dimension << "D" << (ghosts ? ", ghosts" : ""));
+      const double dx = 0.001, cutoff = 2.86 * dx;
+      const int perSide = dimension == 2 ? 60 : 16;
+      Particles P = randomPatch(dimension, perSide, dx, 11);
+      if (ghosts) addGhosts(P, perSide, dx);
+      NeighborRanges ranges;
+      ranges.build(P, dimension, cutoff);
+      const ClusterPairs& clusters = ranges.clusters();
+      REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
+      const size_t n = P.size();
+      // shares[p * n + q]: how often particle p receives the share of its pair with q.
+      std::vector<std::uint8_t> shares(n * n, 0);
+      const auto& order = ranges.order();
+      for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
+        for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+          const std::uint32_t t0 = clusters.tileBegin(c), t1 = clusters.tileEnd(c);
+          for (std::uint32_t t = t0; t < t1; ++t) {
+            const std::uint32_t j = chunk.tiles[t];
+            const bool newton = t < clusters.newtonEnd(c);
+            for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1);
+                 ++a) {
+              for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1);
+                   ++b) {
+                if (newton && b <= a) continue;
+                ++shares[order[a] * n + order[b]];
+                if (newton) ++shares[order[b] * n + order[a]];
+              }
+            }
+          }
+        }
+      }
+      size_t pairs = 0;
+      for (size_t p = 0; p < P.owned(); ++p) {
+        for (size_t q = 0; q < n; ++q) {
+          const std::uint8_t count = shares[p * n + q];
+          if (count > 1)
+            FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
+          if (q == p || (P.x[p] - P.x[q]).norm() >= cutoff) continue;
+          ++pairs;
+          if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
+        }
+      }
+      CHECK(pairs > 10 * P.owned());
+      // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
+      // cutoff, each pair counted from both sides (measured 2.09 in 2D, 3.48 in 3D; 2.13 and
+      // 4.18 with ghosts; a box of 3 x 3 cells of the cutoff would give 2.9 and 6.4).
+      const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
+      INFO("tile lanes per pair within the cutoff " << lanesPerPair);
+      CHECK(lanesPerPair < (dimension == 2 ? 2.3 : 4.5));
+    }
+  }
+}
+
+TEST_CASE("the pair loop over cluster pairs equals the loop over the index list",
+          "[neighbor][pair]") {
+  for (int dimension : {2, 3}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+      for (bool ghosts : {false, true}) {
+        INFO(dimension << "D, kernel " << static_cast<int>(kernel) << (ghosts ? ", ghosts" : ""));
+        const double dx = 0.001;
+        const int perSide = dimension == 2 ? 60 : 16;
+        Particles byList = randomPatch(dimension, perSide, dx, 5);
+        if (ghosts) {
+          addGhosts(byList, perSide, dx);
+          REQUIRE(byList.ghosts() > 0);
+        }
+        PairSphParams pair;
+        pair.kernel = kernel;
+        pair.h = 1.3 * dx;
+        pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, 0.01 * pair.h * pair.h};
+        pair.tensCorr = TensileCorrection{0.2, std::nullopt};
+        pair.laminarVisc = LaminarViscosity{1e-6};
+        PhysicsConfig config;
+        config.continuity = config.energy = true;
+        config.diffusionDelta = 0.1;
+        Particles byClusters = byList;
+        const double cutoff = 2.2 * pair.h;
+        NeighborList list;
+        list.build(byList, dimension, cutoff, {}, 0);
+        computePairForces(byList, list, pair, config, dimension, dx);
+        NeighborRanges ranges;
+        ranges.build(byClusters, dimension, cutoff);
+        PairArrays arrays;
+        computePairForces(byClusters, ranges, pair, config, dimension, dx, arrays);
+        double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;
+        for (size_t i = 0; i < byList.owned(); ++i) {
+          fScale = std::max(fScale, byList.f[i].norm());
+          rhoScale = std::max(rhoScale, std::abs(byList.drho[i]));
+          eScale = std::max(eScale, std::abs(byList.de[i]));
+        }
+        REQUIRE(fScale > 0.0);
+        REQUIRE(rhoScale > 0.0);
+        REQUIRE(eScale > 0.0);
+        double worst = 0.0;
+        for (size_t i = 0; i < byList.owned(); ++i) {
+          worst = std::max({worst, (byList.f[i] - byClusters.f[i]).norm() / fScale,
+                            std::abs(byList.drho[i] - byClusters.drho[i]) / rhoScale,
+                            std::abs(byList.de[i] - byClusters.de[i]) / eScale});
+        }
+        CHECK(worst < 1e-12);  // the same sums in another order
+        REQUIRE(ranges.clusters().chunks().size() > 2);
+        if (!ghosts) {
+          // Newton's third law within chunks, both sides across them: the pair forces still
+          // sum to zero.
+          Vec3 total = Vec3::Zero();
+          for (size_t i = 0; i < byClusters.owned(); ++i) total += byClusters.f[i].vec();
+          INFO("net pair force / largest force " << total.norm() / fScale);
+          CHECK(total.norm() < 1e-12 * fScale);
+        }
+        // Chunks belong to the scene, not to threads: two threads give the same bits.
+        const int threads = omp_get_max_threads();
+        omp_set_num_threads(2);
+        Particles twoThreads = byClusters;
+        computePairForces(twoThreads, ranges, pair, config, dimension, dx, arrays);
+        omp_set_num_threads(threads);
+        bool identical = true;
+        for (size_t i = 0; i < byClusters.owned(); ++i) {
+          identical = identical && twoThreads.f[i] == byClusters.f[i] &&
+                      twoThreads.drho[i] == byClusters.drho[i] &&
+                      twoThreads.de[i] == byClusters.de[i];
+        }
+        CHECK(identical);
+      }
+    }
+  }
+}
