@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 
 namespace sph {
 
@@ -97,6 +98,8 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
   for (std::int64_t k = 0; k < chunkCount; ++k) {
     Chunk& chunk = chunks_[static_cast<size_t>(k)];
     std::vector<std::uint32_t> others;
+    std::vector<std::uint8_t> othersReach;
+    chunk.tiles.clear(), chunk.reach.clear();
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       const Bounds& box = bounds[c];
       const int y = static_cast<int>(columnOf[c] % dims[1]);
@@ -104,7 +107,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
       const int b0 = grid.cellOf(box.lo[0] - cutoff, 0), b1 = grid.cellOf(box.hi[0] + cutoff, 0);
       const std::uint32_t iLength = clusterStart_[c + 1] - clusterStart_[c];
       tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
-      others.clear();
+      others.clear(), othersReach.clear();
       for (int dz = -zReach; dz <= zReach; ++dz) {
         for (int dy = -1; dy <= 1; ++dy) {
           const int cy = y + dy, cz = z + dz;
@@ -124,14 +127,23 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             // shares, which Newton's third law gives them.
             if (!hasOwned_[c] && (!sameChunk || !hasOwned_[j])) continue;
             if (sameChunk && (j < c || (j == c && iLength < 2))) continue;
+            unsigned reach = 0;
+            for (std::uint32_t i = 0; i < iLength; ++i) {
+              const Vec3& x = P.x[order[clusterStart_[c] + i]];
+              const Bounds point{{x[0], x[1], x[2]}, {x[0], x[1], x[2]}};
+              if (gap2(point, bounds[j], dimension) < cut2) reach |= 1u << i;
+            }
+            if (reach == 0) continue;
             (sameChunk ? chunk.tiles : others).push_back(j);
+            (sameChunk ? chunk.reach : othersReach).push_back(static_cast<std::uint8_t>(reach));
             ++tiles;
-            pairs += static_cast<std::uint64_t>(iLength) * kClusterSize;
+            pairs += static_cast<std::uint64_t>(std::popcount(reach)) * kClusterSize;
           }
         }
       }
       newtonEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
       chunk.tiles.insert(chunk.tiles.end(), others.begin(), others.end());
+      chunk.reach.insert(chunk.reach.end(), othersReach.begin(), othersReach.end());
       tileEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
     }
   }

@@ -38,6 +38,10 @@ class ClusterPairs {
   struct Chunk {
     std::uint32_t firstCluster, endCluster;
     std::vector<std::uint32_t> tiles;  // j-clusters, per i-cluster (see below)
+    // Per tile, bit i: the i-cluster's particle i lies within the cutoff of the j-cluster's
+    // bounding box. The others have no pair in the tile (until the next build, as the cutoff
+    // holds the skin) and skip it.
+    std::vector<std::uint8_t> reach;
   };
   const std::vector<Chunk>& chunks() const { return chunks_; }
   // The tiles of i-cluster c within its chunk's `tiles`: [tileBegin, newtonEnd) are j-clusters
@@ -47,7 +51,8 @@ class ClusterPairs {
   std::uint32_t newtonEnd(size_t c) const { return newtonEnd_[c]; }
   std::uint32_t tileEnd(size_t c) const { return tileEnd_[c]; }
 
-  // Tiles, and the pairs they compute (i particles × kClusterSize lanes, masked ones included).
+  // Tiles, and the pairs they compute (reaching i particles × kClusterSize lanes, masked ones
+  // included).
   std::uint64_t tiles() const { return tileCount_; }
   std::uint64_t tilePairs() const { return tilePairs_; }
 

@@ -3,6 +3,7 @@
 // units that instantiate it (pair_loop_*.cpp, one per kernel and dimension).
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -167,25 +168,26 @@ class PairTerms {
   }
 
   // A tile of the cluster-pair traversal (ClusterPairs): the centres of one i-cluster, at sorted
-  // positions iStart .. iStart + iLength - 1, against the kTile entries of a j-cluster's window
-  // starting at `window`, of which lanes lo .. hi - 1 are the j-cluster. The j values are loaded
-  // as whole vectors once per centre and every lane is a pair (masked beyond 2h, outside the
-  // cluster, and with Newton's third law where b <= a), so no lane is left to a scalar
-  // remainder. The centres' sums stay in one vector of lanes per field (ClusterSums), reduced
-  // once per i-cluster; with Newton the j reactions are summed over the centres in registers and
-  // added to `out` once per tile.
+  // positions iStart + i for the bits i of `reach` (those within reach of the j-cluster), against
+  // the kTile entries of a j-cluster's window starting at `window`, of which lanes lo .. hi - 1
+  // are the j-cluster. The j values are loaded as whole vectors and every lane is a pair (masked
+  // beyond 2h, outside the cluster, and with Newton's third law where b <= a), so no lane is left
+  // to a scalar remainder. The centres' sums stay in one vector of lanes per field (ClusterSums),
+  // reduced once per i-cluster; with Newton the j reactions are summed over the centres in
+  // registers and added to `out` once per tile.
   static constexpr int kTile = ClusterPairs::kClusterSize;
   struct ClusterSums {
     double f0[kTile][kTile], f1[kTile][kTile], f2[kTile][kTile], drho[kTile][kTile],
         de[kTile][kTile];
   };
   template <bool Newton>
-  [[gnu::always_inline]] void tile(const Centre* centres, std::int64_t iStart, int iLength,
+  [[gnu::always_inline]] void tile(const Centre* centres, std::int64_t iStart, unsigned reach,
                                    std::int64_t window, std::int64_t lo, std::int64_t hi,
                                    ClusterSums& acc, const Reactions& out) const {
     constexpr bool density = continuity || diffusion;
     double r0[kTile] = {}, r1[kTile] = {}, r2[kTile] = {}, rRho[kTile] = {}, rE[kTile] = {};
-    for (int i = 0; i < iLength; ++i) {
+    for (unsigned m = reach; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
       const Centre& ca = centres[i];
       const std::int64_t a = iStart + i;
       double *const s0 = acc.f0[i], *const s1 = acc.f1[i], *const s2 = acc.f2[i],
@@ -248,7 +250,7 @@ class PairTerms {
       const std::int64_t window = std::min(start, entries - kTile);
       const int lo = static_cast<int>(start - window);
       const int hi = lo + static_cast<int>(pairs.clusterStart(j + 1) - start);
-      tile<decltype(newton)::value>(centres, iStart, iLength, window, lo, hi, acc, out);
+      tile<decltype(newton)::value>(centres, iStart, chunk.reach[t], window, lo, hi, acc, out);
     };
     for (std::uint32_t t = pairs.tileBegin(c); t < pairs.newtonEnd(c); ++t) {
       run(t, std::true_type{});

@@ -70,6 +70,7 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
             const bool newton = t < clusters.newtonEnd(c);
             for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1);
                  ++a) {
+              if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
               for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1);
                    ++b) {
                 if (newton && b <= a) continue;
@@ -93,11 +94,11 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
       }
       CHECK(pairs > 10 * P.owned());
       // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
-      // cutoff, each pair counted from both sides (measured 2.09 in 2D, 3.48 in 3D; 2.13 and
-      // 4.18 with ghosts; a box of 3 x 3 cells of the cutoff would give 2.9 and 6.4).
+      // cutoff, each pair counted from both sides (measured 1.46 in 2D, 1.92 in 3D; 1.48 and
+      // 2.29 with ghosts; a box of 3 x 3 cells of the cutoff would give 2.9 and 6.4).
       const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
       INFO("tile lanes per pair within the cutoff " << lanesPerPair);
-      CHECK(lanesPerPair < (dimension == 2 ? 2.3 : 4.5));
+      CHECK(lanesPerPair < (dimension == 2 ? 1.6 : 2.5));
     }
   }
 }
