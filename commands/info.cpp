@@ -4,6 +4,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "shell/args.h"
+#include "sph/force_loop.h"
 
 namespace sph::commands {
 
@@ -27,7 +28,15 @@ std::string pairText(const System& s) {
                                           : std::string("lattice spacing"));
   }
   if (p.laminarVisc) out += fmt::format("  laminarVisc: nu = {} m^2/s\n", p.laminarVisc->nu);
-  return out;
+  // The loop a run would take, with the terms the fixes switch on as a run gathers them.
+  PhysicsConfig config;
+  for (const auto& fix : s.fixes) fix->contribute(config);
+  bool allInteract = true;  // otherwise the pair loop runs over the index list
+  for (int i = 1; i <= s.ntypes; ++i) {
+    for (int j = 1; j <= s.ntypes; ++j) allInteract = allInteract && s.pairInteracts(i, j);
+  }
+  return out +
+         fmt::format("  pair loop: {}\n", describePairLoop(p, config, s.dimension, !allInteract));
 }
 
 // The box, lattice and regions of the scene, one line each.

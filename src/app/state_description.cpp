@@ -26,19 +26,7 @@ void describeSystem(const System& s, std::string& out) {
   }
   out += fmt::format("types {} masses {}\n", s.ntypes, fmt::join(s.typeMass, " "));
   out += fmt::format("groups {}\n", fmt::join(s.groups.names(), " "));
-  if (s.pair) {
-    const PairSphParams& p = *s.pair;
-    out += fmt::format("pair {} {}", static_cast<int>(p.kernel), p.h);
-    if (p.artVisc) {
-      out += fmt::format(" artVisc {} {} {} {}", p.artVisc->alpha, p.artVisc->beta,
-                         p.artVisc->soundSpeed, p.artVisc->eta2);
-    }
-    if (p.tensCorr) {
-      out += fmt::format(" tensCorr {} {}", p.tensCorr->epsilon, p.tensCorr->deltaP.value_or(-1));
-    }
-    if (p.laminarVisc) out += fmt::format(" laminarVisc {}", p.laminarVisc->nu);
-    out += "\n";
-  }
+  if (s.pair) out += "pair " + s.pair->describe() + "\n";
   out += "interacts ";
   for (bool b : s.interacts) out += b ? '1' : '0';
   out += "\n";

@@ -270,6 +270,8 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
         : neighbors_.neighborsReplayed() ? "; continues the last run (its neighbours and forces)"
                                          : "; continues the last run (its forces; neighbours "
                                            "built anew)"));
+    log.message("Pair loop: " + describePairLoop(*system_.pair, config_, system_.dimension,
+                                                 neighbors_.pairsUseList()));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
   output(firstChunk);

@@ -1,5 +1,7 @@
 #include "sph/force_loop.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -36,31 +38,39 @@ void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uin
 }  // namespace
 
 namespace {
+// The Term bits of a scene.
+unsigned termsOf(const PairSphParams& pair, const PhysicsConfig& config) {
+  unsigned terms = 0;
+  if (pair.artVisc) terms |= kArtVisc;
+  if (pair.tensCorr) terms |= kTensCorr;
+  if (pair.laminarVisc) terms |= kLaminar;
+  if (config.continuity) terms |= kContinuity;
+  if (config.energy) terms |= kEnergy;
+  if (config.diffusionDelta) terms |= kDiffusion;
+  return terms;
+}
+
 // The loop for the scene's terms over either neighbour structure.
 void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ranges,
                 const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                double deltaP, PairArrays& arrays) {
-  unsigned terms = 0;
+                double deltaP, PairArrays& arrays, PairLoopPath path) {
+  const unsigned terms = termsOf(pair, config);
+  const bool generic = path == PairLoopPath::Generic || !isCompiled(terms);
   PairArrays::Needs needs;
-  LoopData data{arrays, list, ranges, P, Reactions{}, pair.h, 0, 0, 0, 0, 0, 0, 0};
+  LoopData data{arrays, list, ranges, P, Reactions{}, terms, pair.h, 0, 0, 0, 0, 0, 0, 0};
   if (pair.artVisc) {
-    terms |= kArtVisc;
     data.alpha = pair.artVisc->alpha, data.beta = pair.artVisc->beta;
     data.cab = pair.artVisc->soundSpeed, data.eta2 = pair.artVisc->eta2;
   }
   if (pair.tensCorr) {
-    terms |= kTensCorr;
     data.invWdp = 1.0 / kernelValue(pair.kernel, dimension, pair.h, deltaP);
     needs.tensile = true, needs.tensileEpsilon = pair.tensCorr->epsilon;
   }
-  if (pair.laminarVisc) terms |= kLaminar, data.nu = pair.laminarVisc->nu;
-  if (config.continuity) terms |= kContinuity;
-  if (config.energy) terms |= kEnergy;
-  if (config.diffusionDelta) {
-    terms |= kDiffusion, data.delta = *config.diffusionDelta;
-    needs.diffusion = true;
-  }
+  if (pair.laminarVisc) data.nu = pair.laminarVisc->nu;
+  if (config.diffusionDelta) data.delta = *config.diffusionDelta, needs.diffusion = true;
   needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
+  // The generic loop reads every array (R = 0 where tensCorr is off).
+  if (generic) needs.velocity = needs.tensile = needs.diffusion = true;
   // The cluster traversal reads whole windows of ClusterPairs::kClusterSize entries, ending at
   // the last entry at the latest: a scene with fewer particles gets padding entries.
   const size_t minimum = ClusterPairs::kClusterSize;
@@ -71,40 +81,59 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     // Where the sorted order is the particles' own and there are no ghosts (the rebuild sorts
     // the store, so that is so unless a scene has ghosts), the loop sums straight into f, dρ/dt
     // and de/dt, which it overwrites anyway: no arrays of its own. Otherwise arrays sized for
-    // the fields this scene sums, so that a 2D scene holds no z and no unused field.
+    // the fields this scene sums, so that a 2D scene holds no z and no unused field. The generic
+    // loop sums every field, those the scene has no use for into arrays of their own.
     const bool inPlace = ranges->identityOrder() && P.ghosts() == 0 && padding == 0;
     const auto f = P.f.pointers();
-    const auto sums = [&](int field, bool used, double* own) {
+    const auto sums = [&](int field, bool used, bool summed, double* own) {
       std::vector<double>& sorted = arrays.reactions[static_cast<size_t>(field)];
-      if (!used || inPlace) std::vector<double>().swap(sorted);
-      if (!used) return static_cast<double*>(nullptr);
-      if (inPlace) return own;
+      if (!summed || (inPlace && used)) std::vector<double>().swap(sorted);
+      if (!summed) return static_cast<double*>(nullptr);
+      if (inPlace && used) return own;
       sorted.resize(P.size() + padding);
       return sorted.data();
     };
-    data.reactions =
-        Reactions{sums(0, true, f[0]), sums(1, true, f[1]), sums(2, dimension == 3, f[2]),
-                  sums(3, terms & (kContinuity | kDiffusion), P.drho.data()),
-                  sums(4, terms & kEnergy, P.de.data())};
+    const bool density = terms & (kContinuity | kDiffusion), energy = terms & kEnergy;
+    data.reactions = Reactions{sums(0, true, true, f[0]), sums(1, true, true, f[1]),
+                               sums(2, dimension == 3, dimension == 3, f[2]),
+                               sums(3, density, density || generic, P.drho.data()),
+                               sums(4, energy, energy || generic, P.de.data())};
   }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
     const Traversal traversal = ranges ? Traversal::Clusters : Traversal::List;
-    selectLoop<Kernel>(traversal, terms)(data);
+    selectLoop<Kernel>(traversal, generic ? kGeneric : terms)(data);
   });
 }
 }  // namespace
 
+std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                             bool indexList) {
+  const unsigned terms = termsOf(pair, config);
+  std::string names;
+  const std::pair<unsigned, const char*> words[] = {
+      {kArtVisc, "artVisc"},       {kTensCorr, "tensCorr"}, {kLaminar, "laminarVisc"},
+      {kContinuity, "continuity"}, {kEnergy, "energy"},     {kDiffusion, "density diffusion"}};
+  for (const auto& [bit, word] : words) {
+    if (terms & bit) names += (names.empty() ? "" : " + ") + std::string(word);
+  }
+  if (names.empty()) names = "pressure only";
+  return fmt::format("{} {}D over {}, {} {}",
+                     pair.kernel == KernelKind::Wendland ? "wendland" : "cubicspline", dimension,
+                     indexList ? "the index list" : "cluster pairs",
+                     isCompiled(terms) ? "compiled for" : "generic loop (not compiled) for", names);
+}
+
 void computePairForces(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
                        const PhysicsConfig& config, int dimension, double deltaP,
-                       PairArrays& arrays) {
-  pairForces(P, nullptr, &ranges, pair, config, dimension, deltaP, arrays);
+                       PairArrays& arrays, PairLoopPath path) {
+  pairForces(P, nullptr, &ranges, pair, config, dimension, deltaP, arrays, path);
 }
 
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
                        const PhysicsConfig& config, int dimension, double deltaP,
-                       PairArrays& arrays) {
-  pairForces(P, &list, nullptr, pair, config, dimension, deltaP, arrays);
+                       PairArrays& arrays, PairLoopPath path) {
+  pairForces(P, &list, nullptr, pair, config, dimension, deltaP, arrays, path);
 }
 
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,

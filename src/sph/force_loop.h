@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "particles/particles.h"
@@ -8,6 +10,10 @@
 
 namespace sph {
 
+// The compiled loop of the scene's terms where there is one, or the generic loop (for tests,
+// which compare the two).
+enum class PairLoopPath { Compiled, Generic };
+
 // The one SPH pair loop. For every owned particle a, with ∇_a W_ab = F(r) x_ab:
 //   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab + R f_ab^4) ∇_a W_ab     (Monaghan 1992)
 //             + Σ_b m_b ν (ρ_a+ρ_b)/(ρ_a ρ_b) x_ab·∇_a W_ab/(r² + 0.01h²) v_ab  (Morris 1997, 8)
@@ -15,21 +21,29 @@ namespace sph {
 //             + 2 δ h c̄_ab Σ_b (ρ_a − ρ_b) F(r) m_b/ρ_b    (δ-SPH, Molteni & Colagrossi 2009)
 //   de_a/dt = Σ_b m_b (P_a/ρ_a² + ½ Π_ab) v_ab·∇_a W_ab                    (Monaghan 1992)
 // Writes f = m a (N), drho and de of owned particles. Specialised at compile time for the
-// dimension, the kernel and each switched-on term; chosen once per call.
+// dimension, the kernel and each listed combination of terms (pair_loop::kCompiledTerms), with
+// a generic loop for the others; chosen once per call.
 // `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given). Reads x, v,
 // ρ, P, c and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
 // run keeps from step to step so that they are allocated once.
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                       double deltaP, PairArrays& arrays);
+                       double deltaP, PairArrays& arrays,
+                       PairLoopPath path = PairLoopPath::Compiled);
 // The same over cluster pairs instead of an index list (all type pairs interact).
 void computePairForces(Particles& particles, const NeighborRanges& ranges,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                       double deltaP, PairArrays& arrays);
+                       double deltaP, PairArrays& arrays,
+                       PairLoopPath path = PairLoopPath::Compiled);
 // The same with arrays of its own (tests, one-off evaluations).
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP);
+
+// Which loop a scene runs, for the run header: kernel, dimension, traversal, and whether its
+// terms have a compiled loop or take the generic one.
+std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
+                             bool indexList);
 
 // Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`.
 void summationDensity(Particles& particles, const NeighborList& neighbors,

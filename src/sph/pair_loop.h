@@ -14,8 +14,7 @@
 
 namespace sph::pair_loop {
 
-// The pair terms a scene can switch on, one bit each: the loop is instantiated for every
-// combination so that a term that is off costs nothing.
+// The pair terms a scene can switch on, one bit each.
 enum Term : unsigned {
   kArtVisc = 1u << 0,
   kTensCorr = 1u << 1,
@@ -25,6 +24,36 @@ enum Term : unsigned {
   kDiffusion = 1u << 5,
   kAllTerms = 1u << 6,
 };
+
+// The combinations of terms compiled as loops of their own, so that a term that is off costs
+// them nothing: those of the examples, the validation cases, the bench and the tests. Any other
+// combination runs the generic loop, which evaluates every term (a term that is off gets
+// neutral parameters and adds exact zeros) and stores only what the scene's terms produce. A new
+// combination that matters for speed is one more entry here.
+inline constexpr unsigned kCompiledTerms[] = {
+    0,                                    // pressure only
+    kArtVisc,                             // summation density
+    kLaminar,                             // summation density (Taylor–Green)
+    kTensCorr | kLaminar,                 // summation density (tension)
+    kContinuity,                          // the bench without optional terms
+    kArtVisc | kContinuity,               // dam breaks, tanks, drops
+    kArtVisc | kTensCorr | kContinuity,   // the bench's terms sweep
+    kLaminar | kContinuity,               // Poiseuille, Couette, Taylor–Green
+    kArtVisc | kLaminar | kContinuity,    // the bench's terms sweep
+    kArtVisc | kContinuity | kDiffusion,  // δ-SPH dam breaks
+    kLaminar | kContinuity | kDiffusion,  // δ-SPH Taylor–Green
+    kArtVisc | kEnergy,                   // shocks (summation density)
+    kArtVisc | kContinuity | kEnergy,     // shocks (continuity)
+};
+inline constexpr unsigned kGeneric = kAllTerms;  // the Terms of the generic loop
+
+// Whether `terms` has a loop of its own (otherwise the generic loop runs).
+constexpr bool isCompiled(unsigned terms) {
+  for (unsigned listed : kCompiledTerms) {
+    if (listed == terms) return true;
+  }
+  return false;
+}
 
 // Where the cluster traversal sums f/m, dρ/dt and de/dt: one entry per sorted position.
 struct Reactions {
@@ -38,6 +67,7 @@ struct LoopData {
   const NeighborRanges* ranges;
   Particles& P;         // receives f, drho and de of the owned particles
   Reactions reactions;  // the cluster traversal's sums (sorted order)
+  unsigned terms;       // the scene's terms (Term bits)
   double h;
   // artVisc
   double alpha, beta, cab, eta2;
@@ -53,7 +83,8 @@ using LoopFunction = void (*)(const LoopData&);
 
 enum class Traversal { List, Clusters };
 
-// The loop for (Kernel, traversal, terms): a table lookup in the kernel's translation unit.
+// The loop for (Kernel, traversal, terms): its own where isCompiled(terms), else the generic
+// one; a table lookup in the kernel's translation unit.
 template <typename Kernel>
 LoopFunction selectLoop(Traversal traversal, unsigned terms);
 extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);

@@ -25,9 +25,12 @@ template <typename Kernel, unsigned Terms>
 class PairTerms {
  public:
   static constexpr int Dim = Kernel::dimension;
-  static constexpr bool artVisc = Terms & kArtVisc, tensCorr = Terms & kTensCorr,
-                        laminar = Terms & kLaminar, continuity = Terms & kContinuity,
-                        energy = Terms & kEnergy, diffusion = Terms & kDiffusion;
+  // The generic loop compiles every term in and reads which are on at run time.
+  static constexpr bool generic = Terms == kGeneric;
+  static constexpr unsigned kBits = generic ? kAllTerms - 1 : Terms;
+  static constexpr bool artVisc = kBits & kArtVisc, tensCorr = kBits & kTensCorr,
+                        laminar = kBits & kLaminar, continuity = kBits & kContinuity,
+                        energy = kBits & kEnergy, diffusion = kBits & kDiffusion;
   static constexpr bool needVelocity = artVisc || laminar || continuity || energy;
   static constexpr bool z = Dim == 3;
 
@@ -37,12 +40,16 @@ class PairTerms {
         laminarEta2(0.01 * d.h * d.h),
         // Monaghan (1992) eq. (4.1)-(4.2) with D = r² + η² and μ = h vr/D:
         //   Π = (−α c μ + β μ²)/ρ̄ = 2 (avLinear vr D + avQuadratic vr²)/(D² (ρa + ρb)).
-        avLinear(-d.alpha * d.cab * d.h),
-        avQuadratic(d.beta * d.h * d.h),
-        eta2(d.eta2),
-        invWdp(d.invWdp),
-        nu(d.nu),
-        deltaH(d.delta * d.h),
+        // A term that is off (only in the generic loop) gets parameters that make it zero.
+        avLinear(d.terms & kArtVisc ? -d.alpha * d.cab * d.h : 0.0),
+        avQuadratic(d.terms & kArtVisc ? d.beta * d.h * d.h : 0.0),
+        eta2(d.terms & kArtVisc ? d.eta2 : 1.0),
+        invWdp(d.terms & kTensCorr ? d.invWdp : 0.0),
+        nu(d.terms & kLaminar ? d.nu : 0.0),
+        deltaH(d.terms & kDiffusion ? d.delta * d.h : 0.0),
+        continuityOn(d.terms & kContinuity ? 1.0 : 0.0),
+        storeDensity(d.terms & (kContinuity | kDiffusion)),
+        storeEnergy(d.terms & kEnergy),
         x0(d.A.view.x[0]),
         x1(d.A.view.x[1]),
         x2(z ? d.A.view.x[2] : nullptr),
@@ -135,7 +142,7 @@ class PairTerms {
       out.s0 += l * dv0, out.s1 += l * dv1;
       if constexpr (z) out.s2 += l * dv2;
     }
-    if constexpr (continuity) out.continuity = F * vr;
+    if constexpr (continuity) out.continuity = generic ? continuityOn * F * vr : F * vr;
     // δ h (c_a + c_b) (ρ_a − ρ_b) F = 2 δ h c̄_ab (ρ_a − ρ_b) F.
     if constexpr (diffusion) out.diffusion = deltaH * (a.c + c[b]) * (a.rho - rho[b]) * F;
     return out;
@@ -283,21 +290,31 @@ class PairTerms {
       const size_t i = order[a];
       if (i >= owned) continue;
       P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
-      if constexpr (continuity || diffusion) P.drho[i] = s.drho[a];
-      if constexpr (energy) P.de[i] = s.de[a];
+      if constexpr (continuity || diffusion) {
+        if (storeDensity) P.drho[i] = s.drho[a];
+      }
+      if constexpr (energy) {
+        if (storeEnergy) P.de[i] = s.de[a];
+      }
     }
   }
 
   // Writes the sums of owned particle i, whose arrays entry is a.
   void store(Particles& P, size_t i, std::int64_t a, const Sums& s) const {
     P.f[i] = mass[a] * Vec3(s.f0, s.f1, s.f2);
-    if constexpr (continuity || diffusion) P.drho[i] = s.drho;
-    if constexpr (energy) P.de[i] = s.de;
+    if constexpr (continuity || diffusion) {
+      if (storeDensity) P.drho[i] = s.drho;
+    }
+    if constexpr (energy) {
+      if (storeEnergy) P.de[i] = s.de;
+    }
   }
 
  private:
   Kernel kernel;
   double cut2, laminarEta2, avLinear, avQuadratic, eta2, invWdp, nu, deltaH;
+  double continuityOn;             // the generic loop's continuity: 1 or 0
+  bool storeDensity, storeEnergy;  // the scene's terms give dρ/dt, de/dt
   const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume;
 };
 
@@ -332,8 +349,9 @@ void clusterLoop(const LoopData& d) {
   const std::uint32_t* order = d.ranges->order().data();
   const std::int64_t entries = d.A.view.entries;
   constexpr bool z = PairTerms<Kernel, Terms>::z;
-  constexpr bool density = (Terms & kContinuity) || (Terms & kDiffusion);
-  constexpr bool energy = Terms & kEnergy;
+  using Evaluator = PairTerms<Kernel, Terms>;
+  constexpr bool density = Evaluator::continuity || Evaluator::diffusion;
+  constexpr bool energy = Evaluator::energy;
   const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
 #pragma omp parallel for schedule(dynamic, 1) firstprivate(terms)
   for (std::int64_t k = 0; k < chunks; ++k) {
@@ -353,28 +371,28 @@ void clusterLoop(const LoopData& d) {
   }
 }
 
-template <typename Kernel, Traversal T, size_t... I>
-constexpr std::array<LoopFunction, kAllTerms> loopTable(std::index_sequence<I...>) {
-  if constexpr (T == Traversal::Clusters) {
-    return {&clusterLoop<Kernel, static_cast<unsigned>(I)>...};
-  } else {
-    return {&listLoop<Kernel, static_cast<unsigned>(I)>...};
+template <typename Kernel, Traversal T>
+constexpr LoopFunction loopOf(unsigned terms) {
+  constexpr auto one = []<unsigned Terms>() -> LoopFunction {
+    if constexpr (T == Traversal::Clusters) {
+      return &clusterLoop<Kernel, Terms>;
+    } else {
+      return &listLoop<Kernel, Terms>;
+    }
+  };
+  LoopFunction found = one.template operator()<kGeneric>();
+  [&]<size_t... I>(std::index_sequence<I...>) {
+    ((terms == kCompiledTerms[I] ? (found = one.template operator()<kCompiledTerms[I]>()) : found),
+     ...);
   }
+  (std::make_index_sequence<std::size(kCompiledTerms)>{});
+  return found;
 }
 
 template <typename Kernel>
 LoopFunction selectLoop(Traversal traversal, unsigned terms) {
-  static constexpr auto list =
-      loopTable<Kernel, Traversal::List>(std::make_index_sequence<kAllTerms>{});
-  static constexpr auto clusters =
-      loopTable<Kernel, Traversal::Clusters>(std::make_index_sequence<kAllTerms>{});
-  switch (traversal) {
-    case Traversal::List:
-      return list[terms];
-    case Traversal::Clusters:
-      return clusters[terms];
-  }
-  return nullptr;
+  return traversal == Traversal::Clusters ? loopOf<Kernel, Traversal::Clusters>(terms)
+                                          : loopOf<Kernel, Traversal::List>(terms);
 }
 
 }  // namespace sph::pair_loop

@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <string>
 
 namespace sph {
 
@@ -12,17 +13,20 @@ struct ArtificialViscosity {
   double beta = 0.0;
   double soundSpeed = 0.0;  // c_ab
   double eta2 = 0.0;
+  std::string describe() const;  // the pair_style words, every number exact
 };
 
 // Monaghan (2000) tensile correction R f^n with f = W(r)/W(Δp), n = 4.
 struct TensileCorrection {
   double epsilon = 0.0;
   std::optional<double> deltaP;  // default: the lattice's nearest spacing
+  std::string describe() const;
 };
 
 // Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity nu (m²/s).
 struct LaminarViscosity {
   double nu = 0.0;
+  std::string describe() const;
 };
 
 // Everything `pair_style sph` says, validated.
@@ -32,6 +36,9 @@ struct PairSphParams {
   std::optional<ArtificialViscosity> artVisc;
   std::optional<TensileCorrection> tensCorr;
   std::optional<LaminarViscosity> laminarVisc;
+  // The kernel, h and each term's words: what info, the state description and the run-state
+  // digest record, so that a new term is described in one place.
+  std::string describe() const;
 };
 
 }  // namespace sph

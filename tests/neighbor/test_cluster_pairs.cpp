@@ -107,71 +107,79 @@ TEST_CASE("the pair loop over cluster pairs equals the loop over the index list"
           "[neighbor][pair]") {
   for (int dimension : {2, 3}) {
     for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
-      for (bool ghosts : {false, true}) {
-        INFO(dimension << "D, kernel " << static_cast<int>(kernel) << (ghosts ? ", ghosts" : ""));
-        const double dx = 0.001;
-        const int perSide = dimension == 2 ? 60 : 16;
-        Particles byList = randomPatch(dimension, perSide, dx, 5);
-        if (ghosts) {
-          addGhosts(byList, perSide, dx);
-          REQUIRE(byList.ghosts() > 0);
+      // Every term (the generic loop) and the dam break's terms (a compiled loop).
+      for (const bool everyTerm : {true, false}) {
+        for (bool ghosts : {false, true}) {
+          INFO(dimension << "D, kernel " << static_cast<int>(kernel) << (ghosts ? ", ghosts" : "")
+                         << (everyTerm ? ", every term" : ", artVisc + continuity"));
+          const double dx = 0.001;
+          const int perSide = dimension == 2 ? 60 : 16;
+          Particles byList = randomPatch(dimension, perSide, dx, 5);
+          if (ghosts) {
+            addGhosts(byList, perSide, dx);
+            REQUIRE(byList.ghosts() > 0);
+          }
+          PairSphParams pair;
+          pair.kernel = kernel;
+          pair.h = 1.3 * dx;
+          pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, 0.01 * pair.h * pair.h};
+          PhysicsConfig config;
+          config.continuity = true;
+          if (everyTerm) {
+            pair.tensCorr = TensileCorrection{0.2, std::nullopt};
+            pair.laminarVisc = LaminarViscosity{1e-6};
+            config.energy = true;
+            config.diffusionDelta = 0.1;
+          }
+          Particles byClusters = byList;
+          const double cutoff = 2.2 * pair.h;
+          NeighborList list;
+          list.build(byList, dimension, cutoff, {}, 0);
+          computePairForces(byList, list, pair, config, dimension, dx);
+          NeighborRanges ranges;
+          ranges.build(byClusters, dimension, cutoff);
+          PairArrays arrays;
+          computePairForces(byClusters, ranges, pair, config, dimension, dx, arrays);
+          double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;
+          for (size_t i = 0; i < byList.owned(); ++i) {
+            fScale = std::max(fScale, byList.f[i].norm());
+            rhoScale = std::max(rhoScale, std::abs(byList.drho[i]));
+            eScale = std::max(eScale, std::abs(byList.de[i]));
+          }
+          REQUIRE(fScale > 0.0);
+          REQUIRE(rhoScale > 0.0);
+          if (everyTerm) REQUIRE(eScale > 0.0);
+          eScale = std::max(eScale, 1.0);
+          double worst = 0.0;
+          for (size_t i = 0; i < byList.owned(); ++i) {
+            worst = std::max({worst, (byList.f[i] - byClusters.f[i]).norm() / fScale,
+                              std::abs(byList.drho[i] - byClusters.drho[i]) / rhoScale,
+                              std::abs(byList.de[i] - byClusters.de[i]) / eScale});
+          }
+          CHECK(worst < 1e-12);  // the same sums in another order
+          REQUIRE(ranges.clusters().chunks().size() > 2);
+          if (!ghosts) {
+            // Newton's third law within chunks, both sides across them: the pair forces still
+            // sum to zero.
+            Vec3 total = Vec3::Zero();
+            for (size_t i = 0; i < byClusters.owned(); ++i) total += byClusters.f[i].vec();
+            INFO("net pair force / largest force " << total.norm() / fScale);
+            CHECK(total.norm() < 1e-12 * fScale);
+          }
+          // Chunks belong to the scene, not to threads: two threads give the same bits.
+          const int threads = omp_get_max_threads();
+          omp_set_num_threads(2);
+          Particles twoThreads = byClusters;
+          computePairForces(twoThreads, ranges, pair, config, dimension, dx, arrays);
+          omp_set_num_threads(threads);
+          bool identical = true;
+          for (size_t i = 0; i < byClusters.owned(); ++i) {
+            identical = identical && twoThreads.f[i] == byClusters.f[i] &&
+                        twoThreads.drho[i] == byClusters.drho[i] &&
+                        twoThreads.de[i] == byClusters.de[i];
+          }
+          CHECK(identical);
         }
-        PairSphParams pair;
-        pair.kernel = kernel;
-        pair.h = 1.3 * dx;
-        pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, 0.01 * pair.h * pair.h};
-        pair.tensCorr = TensileCorrection{0.2, std::nullopt};
-        pair.laminarVisc = LaminarViscosity{1e-6};
-        PhysicsConfig config;
-        config.continuity = config.energy = true;
-        config.diffusionDelta = 0.1;
-        Particles byClusters = byList;
-        const double cutoff = 2.2 * pair.h;
-        NeighborList list;
-        list.build(byList, dimension, cutoff, {}, 0);
-        computePairForces(byList, list, pair, config, dimension, dx);
-        NeighborRanges ranges;
-        ranges.build(byClusters, dimension, cutoff);
-        PairArrays arrays;
-        computePairForces(byClusters, ranges, pair, config, dimension, dx, arrays);
-        double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;
-        for (size_t i = 0; i < byList.owned(); ++i) {
-          fScale = std::max(fScale, byList.f[i].norm());
-          rhoScale = std::max(rhoScale, std::abs(byList.drho[i]));
-          eScale = std::max(eScale, std::abs(byList.de[i]));
-        }
-        REQUIRE(fScale > 0.0);
-        REQUIRE(rhoScale > 0.0);
-        REQUIRE(eScale > 0.0);
-        double worst = 0.0;
-        for (size_t i = 0; i < byList.owned(); ++i) {
-          worst = std::max({worst, (byList.f[i] - byClusters.f[i]).norm() / fScale,
-                            std::abs(byList.drho[i] - byClusters.drho[i]) / rhoScale,
-                            std::abs(byList.de[i] - byClusters.de[i]) / eScale});
-        }
-        CHECK(worst < 1e-12);  // the same sums in another order
-        REQUIRE(ranges.clusters().chunks().size() > 2);
-        if (!ghosts) {
-          // Newton's third law within chunks, both sides across them: the pair forces still
-          // sum to zero.
-          Vec3 total = Vec3::Zero();
-          for (size_t i = 0; i < byClusters.owned(); ++i) total += byClusters.f[i].vec();
-          INFO("net pair force / largest force " << total.norm() / fScale);
-          CHECK(total.norm() < 1e-12 * fScale);
-        }
-        // Chunks belong to the scene, not to threads: two threads give the same bits.
-        const int threads = omp_get_max_threads();
-        omp_set_num_threads(2);
-        Particles twoThreads = byClusters;
-        computePairForces(twoThreads, ranges, pair, config, dimension, dx, arrays);
-        omp_set_num_threads(threads);
-        bool identical = true;
-        for (size_t i = 0; i < byClusters.owned(); ++i) {
-          identical = identical && twoThreads.f[i] == byClusters.f[i] &&
-                      twoThreads.drho[i] == byClusters.drho[i] &&
-                      twoThreads.de[i] == byClusters.de[i];
-        }
-        CHECK(identical);
       }
     }
   }

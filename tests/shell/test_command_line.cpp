@@ -351,7 +351,9 @@ TEST_CASE("cli: numbers are parsed strictly", "[cli]") {
   SECTION("a good number is accepted") {
     RUN_SPH(r, Args{}, "pair_style sph wendland 1e-3\ninfo pairs\n", dir.path());
     CHECK(r.status == 0);
-    CHECK(r.out == "pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)\n");
+    CHECK(r.out ==
+          "pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)\n"
+          "  pair loop: wendland 3D over cluster pairs, compiled for pressure only\n");
   }
   for (const std::string word : {"1e-3x", "nan", "inf", "1e400", "-inf", "0x10", "1,5"}) {
     DYNAMIC_SECTION("H = " << word) {

@@ -1,0 +1,194 @@
+// Every compiled combination of pair terms, and the generic loop, against the pair formulas by
+// hand and against each other, for both kernels in 2D and 3D and over both traversals.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
+#include "sph/force_loop.h"
+#include "sph/kernels.h"
+#include "sph/pair_loop.h"
+
+using namespace sph;
+using namespace sph::pair_loop;
+
+namespace {
+constexpr double kH = 0.0013, kDeltaP = 0.0008, kEta2 = 1.69e-8, kNu = 1e-6, kDelta = 0.1;
+constexpr double kSentinel = 7.0;  // dρ/dt and de/dt before the loop: kept where a term is off
+
+// The scene's settings for a combination of Term bits.
+void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsConfig& config) {
+  pair = PairSphParams{};
+  pair.kernel = kernel;
+  pair.h = kH;
+  if (terms & kArtVisc) pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, kEta2};
+  if (terms & kTensCorr) pair.tensCorr = TensileCorrection{0.2, std::nullopt};
+  if (terms & kLaminar) pair.laminarVisc = LaminarViscosity{kNu};
+  config = PhysicsConfig{};
+  config.continuity = terms & kContinuity;
+  config.energy = terms & kEnergy;
+  if (terms & kDiffusion) config.diffusionDelta = kDelta;
+}
+
+// Two particles within 2h, approaching, b with a negative pressure (tensCorr acts on it).
+Particles twoParticles(int dimension) {
+  Particles P;
+  P.addOwned(1, 1, Vec3(0.0, 0.0, 0.0), 1.0e-3, 1010.0);
+  P.addOwned(2, 1, Vec3(0.0009, 0.0004, dimension == 3 ? 0.0003 : 0.0), 1.5e-3, 990.0);
+  P.v[0] = Vec3(0.3, 0.1, dimension == 3 ? -0.05 : 0.0);
+  P.v[1] = Vec3(-0.2, 0.05, dimension == 3 ? 0.02 : 0.0);
+  P.p[0] = 250.0, P.p[1] = -120.0;
+  P.soundSpeed[0] = 20.0, P.soundSpeed[1] = 22.0;
+  for (size_t i = 0; i < 2; ++i) P.drho[i] = P.de[i] = kSentinel;
+  return P;
+}
+
+struct Expected {
+  Vec3 f;
+  double drho, de;
+};
+
+// Particle a = 0's f, dρ/dt and de/dt by hand (Monaghan 1992, 2000; Morris et al. 1997;
+// Molteni & Colagrossi 2009), for the terms that are on.
+Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimension) {
+  const Vec3 xab = P.x[0] - P.x[1], vab = P.v[0] - P.v[1];
+  const double r2 = xab.squaredNorm(), r = std::sqrt(r2);
+  const double F =
+      withKernel(kernel, dimension, kH, [&](const auto& k) { return k.gradFactor(r); });
+  const double f =
+      withKernel(kernel, dimension, kH, [&](const auto& k) { return k.W(r) / k.W(kDeltaP); });
+  const double ra = P.rho[0], rb = P.rho[1], ma = P.mass[0], mb = P.mass[1];
+  const double vr = vab.dot(xab);
+  const double mu = kH * vr / (r2 + kEta2);
+  const double Pi = terms & kArtVisc ? (-0.1 * 25.0 * mu + 0.2 * mu * mu) / (0.5 * (ra + rb)) : 0.0;
+  const double pressure = P.p[0] / (ra * ra) + P.p[1] / (rb * rb);
+  const double Rab = terms & kTensCorr ? 0.2 * 120.0 / (rb * rb) * std::pow(f, 4) : 0.0;
+  Vec3 acceleration = -mb * (pressure + Pi + Rab) * F * xab;
+  if (terms & kLaminar) {
+    acceleration += mb * kNu * (ra + rb) / (ra * rb) * F * r2 / (r2 + 0.01 * kH * kH) * vab;
+  }
+  double drho = (terms & kContinuity) ? mb * F * vr : 0.0;
+  if (terms & kDiffusion) drho += 2 * kDelta * kH * 21.0 * (ra - rb) * F * mb / rb;
+  if (!(terms & (kContinuity | kDiffusion))) drho = kSentinel;
+  const double de = terms & kEnergy ? mb * (P.p[0] / (ra * ra) + 0.5 * Pi) * F * vr : kSentinel;
+  return {ma * acceleration, drho, de};
+}
+
+// The combinations to check: every compiled one and some that take the generic loop.
+std::vector<unsigned> combinations() {
+  std::vector<unsigned> all(std::begin(kCompiledTerms), std::end(kCompiledTerms));
+  for (unsigned terms : {kAllTerms - 1, kAllTerms - 1 - kEnergy, kArtVisc | kTensCorr,
+                         kLaminar | kEnergy | kDiffusion}) {
+    REQUIRE(!isCompiled(terms));
+    all.push_back(terms);
+  }
+  return all;
+}
+
+enum class Over { List, Clusters };
+
+void compute(Particles& P, Over over, const PairSphParams& pair, const PhysicsConfig& config,
+             int dimension, PairLoopPath path) {
+  const double cutoff = 2.2 * kH;
+  PairArrays arrays;
+  if (over == Over::List) {
+    NeighborList list;
+    list.build(P, dimension, cutoff, {}, 0);
+    computePairForces(P, list, pair, config, dimension, kDeltaP, arrays, path);
+  } else {
+    NeighborRanges ranges;
+    ranges.build(P, dimension, cutoff);
+    computePairForces(P, ranges, pair, config, dimension, kDeltaP, arrays, path);
+  }
+}
+}  // namespace
+
+TEST_CASE("every compiled combination of terms, and the generic loop, gives the pair formulas",
+          "[physics][pair]") {
+  for (int dimension : {2, 3}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+      for (unsigned terms : combinations()) {
+        for (Over over : {Over::List, Over::Clusters}) {
+          for (PairLoopPath path : {PairLoopPath::Compiled, PairLoopPath::Generic}) {
+            INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
+                           << (over == Over::List ? ", index list" : ", cluster pairs")
+                           << (path == PairLoopPath::Generic ? ", generic" : ""));
+            PairSphParams pair;
+            PhysicsConfig config;
+            configure(terms, kernel, pair, config);
+            Particles P = twoParticles(dimension);
+            const Expected expected = byHand(P, terms, kernel, dimension);
+            compute(P, over, pair, config, dimension, path);
+            CHECK((P.f[0] - expected.f).norm() < 1e-12 * expected.f.norm());
+            CHECK(P.drho[0] == Approx(expected.drho).epsilon(1e-12));
+            CHECK(P.de[0] == Approx(expected.de).epsilon(1e-12));
+            // Newton's third law: the forces on a and b cancel.
+            CHECK((P.f[0].vec() + P.f[1].vec()).norm() < 1e-15 * P.f[0].vec().norm());
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("each compiled loop equals the generic loop on a patch of particles", "[physics][pair]") {
+  for (int dimension : {2, 3}) {
+    // A jittered lattice with random velocities, densities and pressures (some negative),
+    // sorted as a run sorts it, so that the cluster traversal sums in place.
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), unit(-1.0, 1.0);
+    const double dx = kH / 1.3;
+    const int side = dimension == 2 ? 40 : 12, depth = dimension == 3 ? side : 1;
+    Particles patch;
+    for (int k = 0; k < depth; ++k) {
+      for (int j = 0; j < side; ++j) {
+        for (int i = 0; i < side; ++i) {
+          const Vec3 x((i + jitter(random)) * dx, (j + jitter(random)) * dx,
+                       dimension == 3 ? (k + jitter(random)) * dx : 0.0);
+          const size_t a = patch.addOwned(static_cast<std::int64_t>(patch.size()) + 1, 1, x,
+                                          1e-3 * (1.0 + 0.1 * unit(random)),
+                                          1000.0 * (1.0 + 0.01 * unit(random)));
+          patch.v[a] = Vec3(unit(random), unit(random), dimension == 3 ? unit(random) : 0.0);
+          patch.p[a] = 500.0 * unit(random);
+          patch.soundSpeed[a] = 20.0 + unit(random);
+          patch.drho[a] = patch.de[a] = kSentinel;
+        }
+      }
+    }
+    NeighborRanges sort;
+    sort.build(patch, dimension, 2.2 * kH);
+    patch.permuteOwned(sort.order());
+    sort.build(patch, dimension, 2.2 * kH);
+    REQUIRE(sort.identityOrder());
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+      for (unsigned terms : combinations()) {
+        for (Over over : {Over::List, Over::Clusters}) {
+          INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
+                         << (over == Over::List ? ", index list" : ", cluster pairs"));
+          PairSphParams pair;
+          PhysicsConfig config;
+          configure(terms, kernel, pair, config);
+          Particles compiled = patch, generic = patch;
+          compute(compiled, over, pair, config, dimension, PairLoopPath::Compiled);
+          compute(generic, over, pair, config, dimension, PairLoopPath::Generic);
+          double scale = 0.0, worst = 0.0;
+          for (size_t i = 0; i < patch.owned(); ++i) scale = std::max(scale, compiled.f[i].norm());
+          REQUIRE(scale > 0.0);
+          bool sameRates = true;
+          for (size_t i = 0; i < patch.owned(); ++i) {
+            worst = std::max(worst, (compiled.f[i] - generic.f[i]).norm() / scale);
+            sameRates = sameRates && compiled.drho[i] == Approx(generic.drho[i]).epsilon(1e-12) &&
+                        compiled.de[i] == Approx(generic.de[i]).epsilon(1e-12);
+          }
+          CHECK(worst < 1e-13);
+          CHECK(sameRates);
+          // A rate the scene's terms do not give is left as it was, on either path.
+          if (!(terms & (kContinuity | kDiffusion))) CHECK(generic.drho[0] == kSentinel);
+          if (!(terms & kEnergy)) CHECK(generic.de[0] == kSentinel);
+        }
+      }
+    }
+  }
+}
