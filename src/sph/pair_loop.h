@@ -1,8 +1,8 @@
 #pragma once
 // The pair loop's parts shared by its dispatcher (force_loop.cpp) and the translation units
 // that instantiate it, one per kernel and dimension (pair_loop_*.cpp): each instantiates the
-// loop for every combination of terms and traversal, and splitting them lets a build compile
-// the four in parallel.
+// loop for the compiled combinations of terms and the generic loop, over both traversals, and
+// splitting them lets a build compile the four in parallel.
 #include <array>
 #include <cstdint>
 

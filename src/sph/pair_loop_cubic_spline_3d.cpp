@@ -1,4 +1,5 @@
-// The pair loop for the CubicSpline kernel in 3D: every combination of terms and traversal.
+// The pair loop for the CubicSpline kernel in 3D: each compiled combination of
+// terms and the generic loop, over both traversals.
 #include "sph/pair_loop_impl.h"
 
 namespace sph::pair_loop {
