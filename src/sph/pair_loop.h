@@ -77,6 +77,7 @@ struct LoopData {
   double nu;
   // δ-SPH
   double delta;
+  bool on(unsigned bits) const { return terms & bits; }
 };
 
 using LoopFunction = void (*)(const LoopData&);

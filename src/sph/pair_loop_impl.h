@@ -9,6 +9,13 @@
 #include <utility>
 
 #include "sph/pair_loop.h"
+#include "sph/pair_terms/artificial_viscosity.h"
+#include "sph/pair_terms/continuity.h"
+#include "sph/pair_terms/density_diffusion.h"
+#include "sph/pair_terms/energy_equation.h"
+#include "sph/pair_terms/laminar_viscosity.h"
+#include "sph/pair_terms/pair_lane.h"
+#include "sph/pair_terms/tensile_correction.h"
 
 namespace sph::pair_loop {
 
@@ -34,22 +41,22 @@ class PairTerms {
   static constexpr bool needVelocity = artVisc || laminar || continuity || energy;
   static constexpr bool z = Dim == 3;
 
+  // The terms, each a small evaluator of its own (sph/pair_terms/); those that are off are
+  // AbsentTerm and add nothing.
+  template <bool On, typename Term>
+  using Maybe = std::conditional_t<On, Term, AbsentTerm>;
+  using ArtVisc = Maybe<artVisc, ArtificialViscosityTerm>;
+  using TensCorr = Maybe<tensCorr, TensileCorrectionTerm<Kernel>>;
+  using Laminar = Maybe<laminar, LaminarViscosityTerm>;
+  using Continuity = Maybe<continuity, ContinuityTerm>;
+  using Diffusion = Maybe<diffusion, DensityDiffusionTerm>;
+  using Energy = Maybe<energy, EnergyTerm>;
+
   explicit PairTerms(const LoopData& d)
       : kernel(d.h),
         cut2(4.0 * d.h * d.h),
-        laminarEta2(0.01 * d.h * d.h),
-        // Monaghan (1992) eq. (4.1)-(4.2) with D = r² + η² and μ = h vr/D:
-        //   Π = (−α c μ + β μ²)/ρ̄ = 2 (avLinear vr D + avQuadratic vr²)/(D² (ρa + ρb)).
-        // A term that is off (only in the generic loop) gets parameters that make it zero.
-        avLinear(d.terms & kArtVisc ? -d.alpha * d.cab * d.h : 0.0),
-        avQuadratic(d.terms & kArtVisc ? d.beta * d.h * d.h : 0.0),
-        eta2(d.terms & kArtVisc ? d.eta2 : 1.0),
-        invWdp(d.terms & kTensCorr ? d.invWdp : 0.0),
-        nu(d.terms & kLaminar ? d.nu : 0.0),
-        deltaH(d.terms & kDiffusion ? d.delta * d.h : 0.0),
-        continuityOn(d.terms & kContinuity ? 1.0 : 0.0),
-        storeDensity(d.terms & (kContinuity | kDiffusion)),
-        storeEnergy(d.terms & kEnergy),
+        storeDensity(d.on(kContinuity | kDiffusion)),
+        storeEnergy(d.on(kEnergy)),
         x0(d.A.view.x[0]),
         x1(d.A.view.x[1]),
         x2(z ? d.A.view.x[2] : nullptr),
@@ -61,7 +68,13 @@ class PairTerms {
         pr(d.A.view.pOverRho2),
         R(tensCorr ? d.A.view.tensileR : nullptr),
         c(diffusion ? d.A.view.soundSpeed : nullptr),
-        volume(diffusion ? d.A.view.volume : nullptr) {}
+        volume(diffusion ? d.A.view.volume : nullptr),
+        artViscTerm(d),
+        tensCorrTerm(d),
+        laminarTerm(d),
+        continuityTerm(d),
+        diffusionTerm(d),
+        energyTerm(d) {}
 
   // The centre particle's values, read once for all its pairs.
   struct Centre {
@@ -86,71 +99,43 @@ class PairTerms {
   // follow: s is antisymmetric (a gets m_b s, b gets −m_a s, so that f = m dv/dt of the pair
   // sums to zero), continuity's F v_ab·x_ab is symmetric (a gets m_b times it, b m_a), δ-SPH's
   // δ h c̄ (ρ_a − ρ_b) F is antisymmetric (a gets V_b times it, b −V_a) and the energy shares
-  // are (P/ρ² + Π/2) F v_ab·x_ab of each side. All zero unless `valid` and r < 2h.
-  struct Pieces {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, continuity = 0.0, diffusion = 0.0, energyA = 0.0,
-           energyB = 0.0;
-  };
-  [[gnu::always_inline]] Pieces pieces(const Centre& a, std::int64_t b, bool valid) const {
-    Pieces out;
-    const double dx0 = a.x0 - x0[b], dx1 = a.x1 - x1[b], dx2 = z ? a.x2 - x2[b] : 0.0;
-    const double r2 = dx0 * dx0 + dx1 * dx1 + (z ? dx2 * dx2 : 0.0);
-    const double r = std::sqrt(r2);
-    const bool inside = valid & (r2 < cut2);
+  // are (P/ρ² + Π/2) F v_ab·x_ab of each side. All zero unless `valid` and r < 2h. The terms
+  // that add to the momentum equation's scalar (Π, tensile R f⁴) come first, then those that
+  // add to s or to the rates.
+  [[gnu::always_inline]] PairLane pieces(const Centre& a, std::int64_t b, bool valid) const {
+    PairLane l;
+    l.dx0 = a.x0 - x0[b], l.dx1 = a.x1 - x1[b], l.dx2 = z ? a.x2 - x2[b] : 0.0;
+    l.r2 = l.dx0 * l.dx0 + l.dx1 * l.dx1 + (z ? l.dx2 * l.dx2 : 0.0);
+    l.r = std::sqrt(l.r2);
+    l.inside = valid & (l.r2 < cut2);
     // ∇_a W_ab = F x_ab. Computed for every lane and then selected, so that the kernel's
     // constants are not loads under a mask (which keeps GCC from vectorising).
-    const double gradFactor = kernel.gradFactorInside(r);
-    const double F = inside ? gradFactor : 0.0;
-    double scalar = a.pr + pr[b];
-    double dv0 = 0.0, dv1 = 0.0, dv2 = 0.0, vr = 0.0, Pi = 0.0;
+    const double gradFactor = kernel.gradFactorInside(l.r);
+    l.F = l.inside ? gradFactor : 0.0;
     if constexpr (needVelocity) {
-      dv0 = a.v0 - v0[b], dv1 = a.v1 - v1[b];
-      if constexpr (z) dv2 = a.v2 - v2[b];
-      vr = dv0 * dx0 + dv1 * dx1 + (z ? dv2 * dx2 : 0.0);
+      l.dv0 = a.v0 - v0[b], l.dv1 = a.v1 - v1[b];
+      if constexpr (z) l.dv2 = a.v2 - v2[b];
+      l.vr = l.dv0 * l.dx0 + l.dv1 * l.dx1 + (z ? l.dv2 * l.dx2 : 0.0);
     }
-    if constexpr (artVisc) {
-      // For approaching pairs only.
-      const double D = r2 + eta2;
-      const double candidate =
-          2.0 * (avLinear * vr * D + avQuadratic * vr * vr) / (D * D * (a.rho + rho[b]));
-      Pi = vr < 0.0 ? candidate : 0.0;
-      scalar += Pi;
-    }
-    // de_a/dt = Σ_b m_b (P_a/ρ_a² + Π_ab/2) v_ab·∇_a W_ab: the pressure work is P_a/ρ_a² times
-    // the particle's own dρ_a/dt (first law de = P/ρ² dρ; Monaghan 1992; Price 2012, J. Comput.
-    // Phys. 231:759, from the Lagrangian), so e_a changes in proportion to itself and stays
-    // positive. The average (P_a/ρ_a² + P_b/ρ_b²)/2 conserves the same total energy but lets a
-    // cold particle beside a hot one lose energy to its neighbour's pressure and go negative
-    // (share/validation/strong_shock: p < 0 within 7 steps).
-    if constexpr (energy) {
-      const double work = F * vr;
-      out.energyA = (a.pr + 0.5 * Pi) * work, out.energyB = (pr[b] + 0.5 * Pi) * work;
-    }
-    if constexpr (tensCorr) {
-      // Monaghan (2000) eq. (3.13): R f^n with f = W(r)/W(Δp), n = 4. A select, not F = 0
-      // alone: W's polynomial far outside 2h (padding entries) overflows to inf, and 0·inf.
-      const double w = kernel.WInside(r) * invWdp;
-      const double f = inside ? w : 0.0;
-      const double fSquared = f * f;
-      scalar += (a.R + R[b]) * fSquared * fSquared;
-    }
-    const double pressure = scalar * F;
-    out.s0 = -pressure * dx0, out.s1 = -pressure * dx1;
-    if constexpr (z) out.s2 = -pressure * dx2;
-    if constexpr (laminar) {
-      const double l = nu * (a.rho + rho[b]) / (a.rho * rho[b]) * F * r2 / (r2 + laminarEta2);
-      out.s0 += l * dv0, out.s1 += l * dv1;
-      if constexpr (z) out.s2 += l * dv2;
-    }
-    if constexpr (continuity) out.continuity = generic ? continuityOn * F * vr : F * vr;
-    // δ h (c_a + c_b) (ρ_a − ρ_b) F = 2 δ h c̄_ab (ρ_a − ρ_b) F.
-    if constexpr (diffusion) out.diffusion = deltaH * (a.c + c[b]) * (a.rho - rho[b]) * F;
-    return out;
+    l.rhoA = a.rho, l.rhoB = rho[b], l.prA = a.pr, l.prB = pr[b];
+    if constexpr (tensCorr) l.RA = a.R, l.RB = R[b];
+    if constexpr (diffusion) l.cA = a.c, l.cB = c[b];
+    l.scalar = l.prA + l.prB;
+    artViscTerm.scalar(l);
+    tensCorrTerm.scalar(l);
+    const double pressure = l.scalar * l.F;
+    l.s0 = -pressure * l.dx0, l.s1 = -pressure * l.dx1;
+    if constexpr (z) l.s2 = -pressure * l.dx2;
+    laminarTerm.rates(l);
+    continuityTerm.rates(l);
+    diffusionTerm.rates(l);
+    energyTerm.rates(l);
+    return l;
   }
 
   // What the pair (a, b) adds to a's sums.
   [[gnu::always_inline]] Sums pair(const Centre& a, std::int64_t b, bool valid) const {
-    const Pieces p = pieces(a, b, valid);
+    const PairLane p = pieces(a, b, valid);
     const double mb = mass[b];
     Sums out;
     out.f0 = mb * p.s0, out.f1 = mb * p.s1;
@@ -203,7 +188,7 @@ class PairTerms {
       for (std::int64_t k = 0; k < kTile; ++k) {
         const std::int64_t b = window + k;
         const bool valid = (k >= lo) & (k < hi) & (!Newton | (b > a));
-        const Pieces p = pieces(ca, b, valid);
+        const PairLane p = pieces(ca, b, valid);
         const double mb = mass[b];
         s0[k] += mb * p.s0, s1[k] += mb * p.s1;
         if constexpr (z) s2[k] += mb * p.s2;
@@ -312,10 +297,15 @@ class PairTerms {
 
  private:
   Kernel kernel;
-  double cut2, laminarEta2, avLinear, avQuadratic, eta2, invWdp, nu, deltaH;
-  double continuityOn;             // the generic loop's continuity: 1 or 0
+  double cut2;
   bool storeDensity, storeEnergy;  // the scene's terms give dρ/dt, de/dt
   const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume;
+  [[no_unique_address]] ArtVisc artViscTerm;
+  [[no_unique_address]] TensCorr tensCorrTerm;
+  [[no_unique_address]] Laminar laminarTerm;
+  [[no_unique_address]] Continuity continuityTerm;
+  [[no_unique_address]] Diffusion diffusionTerm;
+  [[no_unique_address]] Energy energyTerm;
 };
 
 // firstprivate(terms): a shared object is read through a pointer in the outlined parallel
