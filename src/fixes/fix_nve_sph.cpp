@@ -5,36 +5,89 @@
 namespace sph {
 
 namespace {
-// The kick-drift step of the moving particles, per component: a 2D scene does no z work.
-template <int Dim>
-void kickDrift(Particles& P, double dt, std::uint32_t bit) {
+// The first half of the step for the group's particles, in one pass over them: the kick-drift
+// of the moving ones (per component: a 2D scene does no z work), and the half and full steps
+// of ρ and e where the scene evolves them.
+template <int Dim, bool Move, bool Continuity, bool Energy>
+void initialStep(Particles& P, double dt, std::uint32_t bit) {
   const auto x = P.x.pointers(), v = P.v.pointers(), f = P.f.pointers();
   const auto vHalf = P.vHalf.pointers();
   const double* mass = P.mass.data();
   const std::uint32_t* mask = P.groupMask.data();
+  double *rho = P.rho.data(), *rhoHalf = P.rhoHalf.data(), *e = P.e.data(), *eHalf = P.eHalf.data();
+  const double *drho = P.drho.data(), *de = P.de.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(mask[i] & bit)) continue;
-    for (int d = 0; d < Dim; ++d) {
-      const double a = f[d][i] / mass[i];
-      vHalf[d][i] = v[d][i] + 0.5 * dt * a;
-      x[d][i] += dt * vHalf[d][i];
-      v[d][i] += dt * a;
+    if constexpr (Move) {
+      for (int d = 0; d < Dim; ++d) {
+        const double a = f[d][i] / mass[i];
+        vHalf[d][i] = v[d][i] + 0.5 * dt * a;
+        x[d][i] += dt * vHalf[d][i];
+        v[d][i] += dt * a;
+      }
+    }
+    if constexpr (Continuity) {
+      rhoHalf[i] = rho[i] + 0.5 * dt * drho[i];
+      rho[i] += dt * drho[i];
+    }
+    if constexpr (Energy) {
+      eHalf[i] = e[i] + 0.5 * dt * de[i];
+      e[i] += dt * de[i];
     }
   }
 }
 
-template <int Dim>
-void finalKick(Particles& P, double dt, std::uint32_t bit) {
+// The second half: the final kick and the final ρ and e.
+template <int Dim, bool Move, bool Continuity, bool Energy>
+void finalStep(Particles& P, double dt, std::uint32_t bit) {
   const auto v = P.v.pointers(), f = P.f.pointers(), vHalf = P.vHalf.pointers();
   const double* mass = P.mass.data();
   const std::uint32_t* mask = P.groupMask.data();
+  double *rho = P.rho.data(), *e = P.e.data();
+  const double *rhoHalf = P.rhoHalf.data(), *eHalf = P.eHalf.data(), *drho = P.drho.data(),
+               *de = P.de.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!(mask[i] & bit)) continue;
-    for (int d = 0; d < Dim; ++d) v[d][i] = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i];
+    if constexpr (Move) {
+      for (int d = 0; d < Dim; ++d) v[d][i] = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i];
+    }
+    if constexpr (Continuity) rho[i] = rhoHalf[i] + 0.5 * dt * drho[i];
+    if constexpr (Energy) e[i] = eHalf[i] + 0.5 * dt * de[i];
+  }
+}
+
+// Calls f.template operator()<Dim, Move, Continuity, Energy>() for the run's case.
+template <typename F>
+void withCase(int dimension, bool move, bool continuity, bool energy, F&& f) {
+  const auto energyCase = [&]<int Dim, bool Move, bool Continuity>() {
+    if (energy) {
+      f.template operator()<Dim, Move, Continuity, true>();
+    } else {
+      f.template operator()<Dim, Move, Continuity, false>();
+    }
+  };
+  const auto continuityCase = [&]<int Dim, bool Move>() {
+    if (continuity) {
+      energyCase.template operator()<Dim, Move, true>();
+    } else {
+      energyCase.template operator()<Dim, Move, false>();
+    }
+  };
+  const auto moveCase = [&]<int Dim>() {
+    if (move) {
+      continuityCase.template operator()<Dim, true>();
+    } else {
+      continuityCase.template operator()<Dim, false>();
+    }
+  };
+  if (dimension == 2) {
+    moveCase.template operator()<2>();
+  } else {
+    moveCase.template operator()<3>();
   }
 }
 }  // namespace
@@ -43,40 +96,22 @@ void FixNveSph::initialIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
   const bool continuity = context.config.continuity, energy = context.config.energy;
-  if (!stationary_) {
-    P.dimension() == 2 ? kickDrift<2>(P, dt, groupBit()) : kickDrift<3>(P, dt, groupBit());
-  }
-  if (!continuity && !energy) return;
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!(P.groupMask[i] & groupBit())) continue;
-    if (continuity) {
-      P.rhoHalf[i] = P.rho[i] + 0.5 * dt * P.drho[i];
-      P.rho[i] += dt * P.drho[i];
-    }
-    if (energy) {
-      P.eHalf[i] = P.e[i] + 0.5 * dt * P.de[i];
-      P.e[i] += dt * P.de[i];
-    }
-  }
+  if (stationary_ && !continuity && !energy) return;
+  withCase(P.dimension(), !stationary_, continuity, energy,
+           [&]<int Dim, bool Move, bool Continuity, bool Energy>() {
+             initialStep<Dim, Move, Continuity, Energy>(P, dt, groupBit());
+           });
 }
 
 void FixNveSph::finalIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
   const bool continuity = context.config.continuity, energy = context.config.energy;
-  if (!stationary_) {
-    P.dimension() == 2 ? finalKick<2>(P, dt, groupBit()) : finalKick<3>(P, dt, groupBit());
-  }
-  if (!continuity && !energy) return;
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!(P.groupMask[i] & groupBit())) continue;
-    if (continuity) P.rho[i] = P.rhoHalf[i] + 0.5 * dt * P.drho[i];
-    if (energy) P.e[i] = P.eHalf[i] + 0.5 * dt * P.de[i];
-  }
+  if (stationary_ && !continuity && !energy) return;
+  withCase(P.dimension(), !stationary_, continuity, energy,
+           [&]<int Dim, bool Move, bool Continuity, bool Energy>() {
+             finalStep<Dim, Move, Continuity, Energy>(P, dt, groupBit());
+           });
 }
 
 }  // namespace sph
