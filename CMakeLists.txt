@@ -68,10 +68,9 @@ endif()
 # SPH_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer for every target (the
 # test suite's second build in scripts/test); any report ends the process with an error.
 option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-# The pair loop's hundreds of instantiations take over 20 minutes to compile instrumented on
-# two cores, so by default sanitizer builds leave its files uninstrumented (the physics
-# tests check its results; the neighbour structures it indexes are built instrumented).
-option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" OFF)
+# The pair loop is instrumented too (its files compile in about 25 s each so); OFF leaves
+# them uninstrumented, for a quicker sanitizer build of the rest.
+option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" ON)
 # -O1 (after the build type's -O3) and -g1 (line tables, enough for the reports' stack traces)
 # compile in about 0.55 of the time of -O3 -g; the pair loop keeps -O3.
 if(SPH_SANITIZE OR SPH_FUZZ)
@@ -83,8 +82,8 @@ if(SPH_SANITIZE OR SPH_FUZZ)
     list(APPEND SPH_PAIR_LOOP_OPTIONS -fno-sanitize=all)
   endif()
 endif()
-# The pair loop: one file per kernel and dimension, each instantiating it for every
-# combination of terms (the build's longest compilations), and its dispatcher.
+# The pair loop: one file per kernel and dimension, each instantiating it for the compiled
+# combinations of terms and the generic loop (pair_loop.h), and its dispatcher.
 file(GLOB SPH_PAIR_LOOP_SOURCES CONFIGURE_DEPENDS src/sph/pair_loop_*.cpp)
 set_source_files_properties(src/sph/force_loop.cpp ${SPH_PAIR_LOOP_SOURCES}
                             PROPERTIES COMPILE_OPTIONS "${SPH_PAIR_LOOP_OPTIONS}")

@@ -78,7 +78,7 @@ Styles:
     rhomin, rhomax   smallest and largest density (kg/m^3)
     pmin, pmax       smallest and largest pressure (Pa)
     vmax    the largest speed (m/s)
-    neigh   candidate pairs the pair loop visits (the runs' lengths, or the index list's)
+    neigh   candidate pairs the pair loop visits (its tiles' lanes, or the index list's)
     cpu     seconds since the run began
     tps     steps per second of wall time
     v_NAME  an equal-style variable, evaluated when printed (an undefined variable is an
