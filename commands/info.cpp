@@ -31,12 +31,8 @@ std::string pairText(const System& s) {
   // The loop a run would take, with the terms the fixes switch on as a run gathers them.
   PhysicsConfig config;
   for (const auto& fix : s.fixes) fix->contribute(config);
-  bool allInteract = true;  // otherwise the pair loop runs over the index list
-  for (int i = 1; i <= s.ntypes; ++i) {
-    for (int j = 1; j <= s.ntypes; ++j) allInteract = allInteract && s.pairInteracts(i, j);
-  }
-  return out +
-         fmt::format("  pair loop: {}\n", describePairLoop(p, config, s.dimension, !allInteract));
+  return out + fmt::format("  pair loop: {}\n",
+                           describePairLoop(p, config, s.dimension, !s.allPairsInteract()));
 }
 
 // The box, lattice and regions of the scene, one line each.

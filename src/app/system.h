@@ -80,6 +80,15 @@ struct System {
   bool pairInteracts(int i, int j) const {
     return interacts[static_cast<size_t>(i * (ntypes + 1) + j)];
   }
+  // Whether every pair of types interacts (otherwise the pair loop needs the index list).
+  bool allPairsInteract() const {
+    for (int i = 1; i <= ntypes; ++i) {
+      for (int j = 1; j <= ntypes; ++j) {
+        if (!pairInteracts(i, j)) return false;
+      }
+    }
+    return true;
+  }
 };
 
 }  // namespace sph

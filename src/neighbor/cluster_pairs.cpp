@@ -54,7 +54,8 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
   }
 
   std::vector<Bounds> bounds(count);
-  hasOwned_.assign(count, 0);
+  // Whether a cluster holds an owned particle (a cluster of ghosts only never keeps its sums).
+  std::vector<std::uint8_t> hasOwned(count, 0);
   const std::int64_t clusters = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t c = 0; c < clusters; ++c) {
@@ -66,7 +67,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
         b.lo[d] = s == clusterStart_[c] ? x[d] : std::min(b.lo[d], x[d]);
         b.hi[d] = s == clusterStart_[c] ? x[d] : std::max(b.hi[d], x[d]);
       }
-      if (order[s] < P.owned()) hasOwned_[static_cast<size_t>(c)] = 1;
+      if (order[s] < P.owned()) hasOwned[static_cast<size_t>(c)] = 1;
     }
   }
 
@@ -93,8 +94,8 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
   const double cut2 = cutoff * cutoff;
   const int zReach = dimension == 3 ? 1 : 0;
   const std::int64_t chunkCount = static_cast<std::int64_t>(chunks_.size());
-  std::uint64_t tiles = 0, pairs = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : tiles, pairs)
+  std::uint64_t pairs = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
   for (std::int64_t k = 0; k < chunkCount; ++k) {
     Chunk& chunk = chunks_[static_cast<size_t>(k)];
     std::vector<std::uint32_t> others;
@@ -125,7 +126,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             const bool sameChunk = chunkOf[j] == static_cast<std::uint32_t>(k);
             // A cluster of ghosts only keeps no sums: it is met only for its owned partners'
             // shares, which Newton's third law gives them.
-            if (!hasOwned_[c] && (!sameChunk || !hasOwned_[j])) continue;
+            if (!hasOwned[c] && (!sameChunk || !hasOwned[j])) continue;
             if (sameChunk && (j < c || (j == c && iLength < 2))) continue;
             unsigned reach = 0;
             for (std::uint32_t i = 0; i < iLength; ++i) {
@@ -136,7 +137,6 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             if (reach == 0) continue;
             (sameChunk ? chunk.tiles : others).push_back(j);
             (sameChunk ? chunk.reach : othersReach).push_back(static_cast<std::uint8_t>(reach));
-            ++tiles;
             pairs += static_cast<std::uint64_t>(std::popcount(reach)) * kClusterSize;
           }
         }
@@ -147,7 +147,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
       tileEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
     }
   }
-  tileCount_ = tiles, tilePairs_ = pairs;
+  tilePairs_ = pairs;
 }
 
 }  // namespace sph

@@ -32,8 +32,6 @@ class ClusterPairs {
   size_t clusters() const { return clusterStart_.size() - 1; }
   // Cluster c holds sorted positions clusterStart(c) .. clusterStart(c + 1) - 1.
   std::uint32_t clusterStart(size_t c) const { return clusterStart_[c]; }
-  // Whether cluster c holds an owned particle (a cluster of ghosts only never keeps its sums).
-  bool hasOwned(size_t c) const { return hasOwned_[c] != 0; }
 
   struct Chunk {
     std::uint32_t firstCluster, endCluster;
@@ -51,17 +49,15 @@ class ClusterPairs {
   std::uint32_t newtonEnd(size_t c) const { return newtonEnd_[c]; }
   std::uint32_t tileEnd(size_t c) const { return tileEnd_[c]; }
 
-  // Tiles, and the pairs they compute (reaching i particles × kClusterSize lanes, masked ones
+  // The pairs the tiles compute (reaching i particles × kClusterSize lanes, masked ones
   // included).
-  std::uint64_t tiles() const { return tileCount_; }
   std::uint64_t tilePairs() const { return tilePairs_; }
 
  private:
   std::vector<std::uint32_t> clusterStart_;
-  std::vector<std::uint8_t> hasOwned_;
   std::vector<std::uint32_t> tileBegin_, newtonEnd_, tileEnd_;
   std::vector<Chunk> chunks_;
-  std::uint64_t tileCount_ = 0, tilePairs_ = 0;
+  std::uint64_t tilePairs_ = 0;
 };
 
 }  // namespace sph

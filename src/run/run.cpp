@@ -107,13 +107,10 @@ void Runner::setup() {
   agreeOnFailure(world(), [&] { checkReadyToRun(system_, config_); });
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
-  // Runs hold every pair within the cutoff; only the list can leave out type pairs.
-  bool allInteract = true;
-  for (int i = 1; i <= system_.ntypes; ++i) {
-    for (int j = 1; j <= system_.ntypes; ++j)
-      allInteract = allInteract && system_.pairInteracts(i, j);
-  }
-  neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList, !allInteract);
+  // Cluster pairs hold every pair within the cutoff; only the index list can leave out type
+  // pairs.
+  neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList,
+                       !system_.allPairsInteract());
   neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
 }

@@ -5,37 +5,16 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
+#include "neighbor/random_patch.h"
 #include "sph/force_loop.h"
 
 using namespace sph;
+using sph::test::randomPatch;
 
 namespace {
-// A jittered lattice patch with random velocities, densities and pressures (some negative).
-Particles randomPatch(int dimension, int perSide, double dx, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx), unit(-1.0, 1.0);
-  Particles P;
-  const int nz = dimension == 3 ? perSide : 1;
-  std::int64_t id = 1;
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < perSide; ++j) {
-      for (int i = 0; i < perSide; ++i) {
-        Vec3 x(i * dx + jitter(random), j * dx + jitter(random),
-               dimension == 3 ? k * dx + jitter(random) : 0.0);
-        const size_t a = P.addOwned(id++, 1, x, 1e-3 * (1.0 + 0.1 * unit(random)),
-                                    1000.0 * (1.0 + 0.01 * unit(random)));
-        P.v[a] = Vec3(unit(random), unit(random), dimension == 3 ? unit(random) : 0.0);
-        P.p[a] = 500.0 * unit(random);
-        P.soundSpeed[a] = 20.0 + unit(random);
-      }
-    }
-  }
-  return P;
-}
 // Images of the lowest rows above the top, as a periodic y boundary makes them.
 void addGhosts(Particles& P, int perSide, double dx) {
   for (size_t i = 0; i < P.owned(); ++i) {

@@ -2,11 +2,11 @@
 // hand and against each other, for both kernels in 2D and 3D and over both traversals.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
+#include "neighbor/random_patch.h"
 #include "sph/force_loop.h"
 #include "sph/kernels.h"
 #include "sph/pair_loop.h"
@@ -135,28 +135,10 @@ TEST_CASE("every compiled combination of terms, and the generic loop, gives the 
 
 TEST_CASE("each compiled loop equals the generic loop on a patch of particles", "[physics][pair]") {
   for (int dimension : {2, 3}) {
-    // A jittered lattice with random velocities, densities and pressures (some negative),
-    // sorted as a run sorts it, so that the cluster traversal sums in place.
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> jitter(-0.3, 0.3), unit(-1.0, 1.0);
-    const double dx = kH / 1.3;
-    const int side = dimension == 2 ? 40 : 12, depth = dimension == 3 ? side : 1;
-    Particles patch;
-    for (int k = 0; k < depth; ++k) {
-      for (int j = 0; j < side; ++j) {
-        for (int i = 0; i < side; ++i) {
-          const Vec3 x((i + jitter(random)) * dx, (j + jitter(random)) * dx,
-                       dimension == 3 ? (k + jitter(random)) * dx : 0.0);
-          const size_t a = patch.addOwned(static_cast<std::int64_t>(patch.size()) + 1, 1, x,
-                                          1e-3 * (1.0 + 0.1 * unit(random)),
-                                          1000.0 * (1.0 + 0.01 * unit(random)));
-          patch.v[a] = Vec3(unit(random), unit(random), dimension == 3 ? unit(random) : 0.0);
-          patch.p[a] = 500.0 * unit(random);
-          patch.soundSpeed[a] = 20.0 + unit(random);
-          patch.drho[a] = patch.de[a] = kSentinel;
-        }
-      }
-    }
+    // A jittered lattice, sorted as a run sorts it, so that the cluster traversal sums in
+    // place.
+    Particles patch = test::randomPatch(dimension, dimension == 2 ? 40 : 12, kH / 1.3, 3);
+    for (size_t a = 0; a < patch.owned(); ++a) patch.drho[a] = patch.de[a] = kSentinel;
     NeighborRanges sort;
     sort.build(patch, dimension, 2.2 * kH);
     patch.permuteOwned(sort.order());
