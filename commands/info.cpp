@@ -133,7 +133,10 @@ Entry infoEntry() {
           "info [system|particles|fixes|pairs|variables ...]",
           R"help(Prints the current state: the system (units, dimension, step, time, timestep), the
 particles and groups, the fixes, the pair style with all its parameters, and the variables.
-Without a topic it prints them all.
+Without a topic it prints them all. Under the pair style, "pair loop" names the loop a run
+would take: kernel, dimension, over cluster pairs (or the index list where some type pairs do
+not interact), and whether the scene's terms have a compiled loop of their own or take the
+slower generic one.
 
 Examples:
   info
