@@ -1,8 +1,9 @@
 // if "COND" then "CMD" ... [elif "COND" "CMD" ...] [else "CMD" ...]
 #include <fmt/format.h>
 
+#include <cctype>
 #include <optional>
-#include <regex>
+#include <string_view>
 
 #include "app/session.h"
 #include "commands/commands.h"
@@ -15,17 +16,40 @@ namespace {
 // LAMMPS's if compares two words as strings when they are not numbers: `if "${mode} == fast"`.
 // A condition of the form WORD == WORD or WORD != WORD where neither word is a number, a
 // thermo keyword or a v_/c_ reference is such a comparison; anything else is an expression.
+// The end of a word [A-Za-z_][A-Za-z0-9_./:-]* that starts at `pos`, or `pos` itself where
+// none starts there.
+size_t wordEnd(const std::string& s, size_t pos) {
+  auto isLetter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (pos >= s.size() || !isLetter(s[pos])) return pos;
+  size_t end = pos + 1;
+  while (end < s.size() && (std::isalnum(static_cast<unsigned char>(s[end])) ||
+                            std::string_view("_./:-").find(s[end]) != std::string_view::npos)) {
+    ++end;
+  }
+  return end;
+}
+
+size_t skipSpace(const std::string& s, size_t pos) {
+  while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+  return pos;
+}
+
 std::optional<bool> stringComparison(Session& session, const std::string& condition) {
-  static const std::regex form(R"(^\s*([A-Za-z_][\w./:-]*)\s*(==|!=)\s*([A-Za-z_][\w./:-]*)\s*$)");
-  std::smatch m;
-  if (!std::regex_match(condition, m, form)) return std::nullopt;
+  const size_t aBegin = skipSpace(condition, 0), aEnd = wordEnd(condition, aBegin);
+  const size_t op = skipSpace(condition, aEnd);
+  const bool comparison =
+      condition.compare(op, 2, "==") == 0 || condition.compare(op, 2, "!=") == 0;
+  if (aEnd == aBegin || !comparison) return std::nullopt;
+  const size_t bBegin = skipSpace(condition, op + 2), bEnd = wordEnd(condition, bBegin);
+  if (bEnd == bBegin || skipSpace(condition, bEnd) != condition.size()) return std::nullopt;
   auto isString = [&](const std::string& w) {
     return w.rfind("v_", 0) != 0 && w.rfind("c_", 0) != 0 &&
            !session.expressionHost().keyword(w).has_value();
   };
-  const std::string a = m[1], b = m[3];
+  const std::string a = condition.substr(aBegin, aEnd - aBegin);
+  const std::string b = condition.substr(bBegin, bEnd - bBegin);
   if (!isString(a) || !isString(b)) return std::nullopt;
-  return (a == b) == (m[2] == "==");
+  return (a == b) == (condition[op] == '=');
 }
 
 struct Branch {

@@ -66,8 +66,9 @@ TEST_CASE("if compares two plain words as strings, as LAMMPS does", "[interprete
             "if \"${mode} == fast\" then \"print yes\" else \"print no\"\n"
             "if \"${mode} != fast\" then \"print yes\" else \"print no\"\n"
             "if \"${mode} == slow\" then \"print yes\" else \"print no\"\n"
-            "if \"step == 0\" then \"print numeric\"\n"));
-  CHECK(t.output() == "yes\nno\nno\nnumeric\n");
+            "if \"step == 0\" then \"print numeric\"\n"
+            "if \" a.b/c:d-1==a.b/c:d-1 \" then \"print spaced\"\n"));
+  CHECK(t.output() == "yes\nno\nno\nnumeric\nspaced\n");
   // A word against a number is an expression, and the word an unknown name.
   const auto error = t.errorOf("if \"fast == 1\" then \"print yes\"");
   CHECK(error.find("unknown name 'fast'") != std::string::npos);

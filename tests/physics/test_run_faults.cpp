@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <numeric>
-#include <regex>
 
 #include "../commands/test_session.h"
 #include "scene_builder.h"
+#include "text_search.h"
 
 using namespace sph;
 using sph::test::TestSession;
@@ -106,16 +106,16 @@ TEST_CASE("a Tait density leaving [0.5, 2] rho0 stops the run in the last good s
   REQUIRE(error);
   const std::string first = error->substr(0, error->find('\n'));
   INFO(*error);
-  const std::regex pattern(
+  const auto m = sphtest::matchPattern(
+      first,
       R"(ERROR: step (\d+): particle (\d+) has density ([0-9.e+]+) kg/m\^3, outside \[500, 2000\] )"
       R"(\(fix eos sph/pressure Tait B = [^)]*, rho0 = 1000 kg/m\^3, gamma = 7, P0 = 0 Pa\); )"
       R"(reduce the time step or raise the sound speed )"
       R"(\(in.test:1\))");
-  std::smatch m;
-  REQUIRE(std::regex_match(first, m, pattern));
-  const std::int64_t failed = std::stoll(m[1]);
-  const std::int64_t particle = std::stoll(m[2]);
-  CHECK(std::stod(m[3]) > 2000.0);
+  REQUIRE(m);
+  const std::int64_t failed = std::stoll((*m)[1]);
+  const std::int64_t particle = std::stoll((*m)[2]);
+  CHECK(std::stod((*m)[3]) > 2000.0);
   CHECK(failed > 5);  // the patch ran for a while first
   CHECK(particle >= 1);
   CHECK(particle <= static_cast<std::int64_t>(n));
@@ -284,9 +284,9 @@ TEST_CASE("fix check/timestep/sph warns above FRACTION of the limit, stops above
     REQUIRE(error);
     const std::string first = error->substr(0, error->find('\n'));
     INFO(first);
-    std::smatch m;
-    REQUIRE(std::regex_search(first, m, std::regex("^ERROR: step (\\d+): time step ")));
-    const std::int64_t failed = std::stoll(m[1]);
+    const auto m = sphtest::searchPattern(first, "^ERROR: step (\\d+): time step ");
+    REQUIRE(m);
+    const std::int64_t failed = std::stoll((*m)[1]);
     CHECK(failed > 2);
     CHECK(first.find("is above the stability limit") != std::string::npos);
     const System& s = t.session().system();

@@ -9,10 +9,10 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
-#include <regex>
 #include <thread>
 
 #include "run_binary.h"
+#include "text_search.h"
 
 namespace fs = std::filesystem;
 
@@ -90,9 +90,10 @@ TEST_CASE("cli: SIGTERM during a script's run stops it cleanly with status 143",
   CHECK(interruptedRun(dir, SIGTERM) == 128 + SIGTERM);
   const std::string err = dir.read("stderr.txt");
   INFO(err);
-  CHECK(std::regex_search(err, std::regex("^ERROR: run: interrupted \\(SIGTERM\\) after [0-9]+ "
-                                          "of 100000000 steps; the state is that of step "
-                                          "[0-9]+ \\(script.sph:18\\)\n$")));
+  CHECK(sphtest::searchPattern(err,
+                               "^ERROR: run: interrupted \\(SIGTERM\\) after [0-9]+ "
+                               "of 100000000 steps; the state is that of step "
+                               "[0-9]+ \\(script.sph:18\\)\n$"));
   // The log is flushed up to the error.
   const std::string log = dir.read("log.txt");
   CHECK(log.find("ERROR: run: interrupted (SIGTERM)") != std::string::npos);

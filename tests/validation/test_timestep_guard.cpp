@@ -15,9 +15,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
+#include "text_search.h"
 #include "validation_run.h"
 
 using namespace sph;
@@ -63,10 +63,9 @@ Outcome runTimestep(const std::string& vars) {
 
 // The step number an error or warning names: "step N: ...".
 std::int64_t namedStep(const std::string& text, const std::string& after) {
-  std::smatch m;
-  const std::regex re(after + "step ([0-9]+): ");
-  REQUIRE(std::regex_search(text, m, re));
-  return std::stoll(m[1]);
+  const auto m = sphtest::searchPattern(text, after + "step ([0-9]+): ");
+  REQUIRE(m);
+  return std::stoll((*m)[1]);
 }
 }  // namespace
 
@@ -101,10 +100,11 @@ TEST_CASE("Time step: a fixed step 3x too large is stopped by check/timestep/sph
   CHECK(o.warnings.find("(c + |v| = 14.0071 m/s) (fix guard warns above 50%)") !=
         std::string::npos);
   // The error when the growing c + |v| has put the step above the limit.
-  CHECK(std::regex_search(
-      *o.error, std::regex("step [0-9]+: time step 0\\.000348037 s is above the stability limit "
-                           "[0-9.e-]+ s set by the acoustic condition at particle [0-9]+ \\(c \\+ "
-                           "\\|v\\| = [0-9.]+ m/s\\) \\(fix guard check/timestep/sph\\)")));
+  CHECK(sphtest::searchPattern(
+      *o.error,
+      "step [0-9]+: time step 0\\.000348037 s is above the stability limit "
+      "[0-9.e-]+ s set by the acoustic condition at particle [0-9]+ \\(c \\+ "
+      "\\|v\\| = [0-9.]+ m/s\\) \\(fix guard check/timestep/sph\\)"));
   const std::int64_t step = namedStep(*o.error, "");
   CHECK(step > 0);
   CHECK(step <= 50);          // measured 40: caught within a few checks, before any NaN
@@ -120,11 +120,11 @@ TEST_CASE("Time step: without the guard the density check stops a 3x too large s
       runTimestep("variable mode index fixed\nvariable cfl index 0.75\nvariable guard index 0\n");
   REQUIRE(o.error);
   INFO(*o.error);
-  CHECK(std::regex_search(
+  CHECK(sphtest::searchPattern(
       *o.error,
-      std::regex("step [0-9]+: particle [0-9]+ has density [0-9.]+ kg/m\\^3, outside \\[500, "
-                 "2000\\] \\(fix eos sph/pressure Tait .*\\); reduce the time step or raise the "
-                 "sound speed")));
+      "step [0-9]+: particle [0-9]+ has density [0-9.]+ kg/m\\^3, outside \\[500, "
+      "2000\\] \\(fix eos sph/pressure Tait .*\\); reduce the time step or raise the "
+      "sound speed"));
   const std::int64_t step = namedStep(*o.error, "");
   CHECK(step > 0);
   CHECK(step <= 50);  // measured 41
