@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/thread_share.h"
 #include "parallel/communicator.h"
 
 namespace sph {
@@ -61,16 +62,27 @@ void checkFinite(const System& system, bool energy) {
   // One vectorised sum first: it is finite exactly when every term is (short of an overflow
   // of finite values, which the scan below then reports as nothing). Only then look for the
   // particle.
+  // All of it in one parallel region, since each region costs every thread a barrier.
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   double sum = 0.0;
-  for (int d = 0; d < P.dimension(); ++d) {
-    const double* x = P.x.component(d).data();
-    const double* v = P.v.component(d).data();
-#pragma omp parallel for simd schedule(static) reduction(+ : sum)
-    for (std::int64_t i = 0; i < n; ++i) sum += x[i] + v[i];
+#pragma omp parallel reduction(+ : sum)
+  {
+    const IndexShare share = threadShare(n);
+    for (int d = 0; d < P.dimension(); ++d) {
+      const double* x = P.x.component(d).data();
+      const double* v = P.v.component(d).data();
+#pragma omp simd reduction(+ : sum)
+      for (std::int64_t i = share.begin; i < share.end; ++i) sum += x[i] + v[i];
+    }
+    const double* rho = P.rho.data();
+#pragma omp simd reduction(+ : sum)
+    for (std::int64_t i = share.begin; i < share.end; ++i) sum += rho[i];
+    if (energy) {
+      const double* e = P.e.data();
+#pragma omp simd reduction(+ : sum)
+      for (std::int64_t i = share.begin; i < share.end; ++i) sum += e[i];
+    }
   }
-#pragma omp parallel for simd schedule(static) reduction(+ : sum)
-  for (std::int64_t i = 0; i < n; ++i) sum += P.rho[i] + (energy ? P.e[i] : 0.0);
   if (std::isfinite(sum)) return;
   const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
     throw RunError(
@@ -99,11 +111,16 @@ bool removeLostParticles(System& system, const std::function<void()>& beforeRemo
   // A parallel count first; the particle-by-particle pass below only when one is out.
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   std::int64_t outside = 0;
-  for (int d = 0; d < system.dimension; ++d) {
-    if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
-    const double lo = system.box.lo[d], hi = system.box.hi[d];
-#pragma omp parallel for schedule(static) reduction(+ : outside)
-    for (std::int64_t i = 0; i < n; ++i) outside += !(P.x[i][d] >= lo && P.x[i][d] < hi);
+#pragma omp parallel reduction(+ : outside)
+  {
+    const IndexShare share = threadShare(n);
+    for (int d = 0; d < system.dimension; ++d) {
+      if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
+      const double lo = system.box.lo[d], hi = system.box.hi[d];
+      const double* x = P.x.component(d).data();
+#pragma omp simd reduction(+ : outside)
+      for (std::int64_t i = share.begin; i < share.end; ++i) outside += !(x[i] >= lo && x[i] < hi);
+    }
   }
   if (outside == 0) return false;
   std::vector<bool> lost;

@@ -5,18 +5,29 @@
 namespace sph {
 
 namespace {
-template <typename T>
-void copyOwned(const std::vector<T>& from, size_t n, std::vector<T>& to) {
-  to.resize(n);
+// The first n values of each field into its copy, all in one parallel region: a region per
+// field would cost every thread a barrier each.
+struct FieldCopy {
+  const std::vector<double>* from;
+  std::vector<double>* to;
+};
+
+void copyOwned(const std::vector<FieldCopy>& copies, size_t n) {
+  for (const FieldCopy& c : copies) c.to->resize(n);
   const std::int64_t count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < count; ++i) to[i] = from[i];
+#pragma omp parallel
+  for (const FieldCopy& c : copies) {
+    const double* from = c.from->data();
+    double* to = c.to->data();
+#pragma omp for schedule(static) nowait
+    for (std::int64_t i = 0; i < count; ++i) to[i] = from[i];
+  }
 }
 
-void copyOwned(const VectorField& from, size_t n, VectorField& to) {
+void addCopies(const VectorField& from, VectorField& to, std::vector<FieldCopy>& copies) {
   to.setDimension(from.dimension());
-  to.resize(n);
-  for (int d = 0; d < from.dimension(); ++d) copyOwned(from.component(d), n, to.component(d));
+  for (int d = 0; d < from.dimension(); ++d)
+    copies.push_back({&from.component(d), &to.component(d)});
 }
 
 template <typename T>
@@ -40,12 +51,13 @@ void reorder(std::vector<T>& field, const std::vector<std::uint32_t>& order,
 void StepRollback::save(const Particles& P, bool energy) {
   whole_.reset();
   energy_ = energy;
-  const size_t n = P.owned();
-  copyOwned(P.x, n, x_);
-  copyOwned(P.v, n, v_);
-  copyOwned(P.rho, n, rho_);
-  copyOwned(P.p, n, p_);
-  if (energy) copyOwned(P.e, n, e_);
+  std::vector<FieldCopy> copies;
+  addCopies(P.x, x_, copies);
+  addCopies(P.v, v_, copies);
+  copies.push_back({&P.rho, &rho_});
+  copies.push_back({&P.p, &p_});
+  if (energy) copies.push_back({&P.e, &e_});
+  copyOwned(copies, P.owned());
 }
 
 void StepRollback::permute(const std::vector<std::uint32_t>& order) {
