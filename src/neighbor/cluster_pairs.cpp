@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 
 namespace sph {
 
@@ -25,6 +26,12 @@ double gap2(const Bounds& a, const Bounds& b, int dimension) {
     sum += g * g;
   }
   return sum;
+}
+// The squared distance in direction d between a box and the cell column c of the grid.
+double columnGap2(const CellGrid& grid, const Bounds& box, int c, int d) {
+  const double lo = grid.cellLo(c, d), hi = lo + grid.cellWidth(d);
+  const double g = std::max({0.0, lo - box.hi[d], box.lo[d] - hi});
+  return g * g;
 }
 }  // namespace
 
@@ -92,7 +99,12 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
 
   tileBegin_.assign(count, 0), newtonEnd_.assign(count, 0), tileEnd_.assign(count, 0);
   const double cut2 = cutoff * cutoff;
-  const int zReach = dimension == 3 ? 1 : 0;
+  // The columns within the cutoff on either side (more than one where columns are narrower
+  // than the cutoff, as in 3D).
+  const auto columnsWithin = [&](int d) {
+    return static_cast<int>(std::ceil(cutoff / grid.cellWidth(d) - 1e-9));
+  };
+  const int yReach = columnsWithin(1), zReach = dimension == 3 ? columnsWithin(2) : 0;
   const std::int64_t chunkCount = static_cast<std::int64_t>(chunks_.size());
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
@@ -110,9 +122,14 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
       tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
       others.clear(), othersReach.clear();
       for (int dz = -zReach; dz <= zReach; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
+        for (int dy = -yReach; dy <= yReach; ++dy) {
           const int cy = y + dy, cz = z + dz;
           if (cy < 0 || cy >= dims[1] || cz < 0 || cz >= dims[2]) continue;
+          if (columnGap2(grid, box, cy, 1) +
+                  (dimension == 3 ? columnGap2(grid, box, cz, 2) : 0.0) >=
+              cut2) {
+            continue;
+          }
           const size_t column = static_cast<size_t>(cz) * dims[1] + cy;
           const std::uint32_t first = start[grid.index(b0, cy, cz)];
           const std::uint32_t last = start[grid.index(b1, cy, cz) + 1];

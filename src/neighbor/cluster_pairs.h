@@ -10,10 +10,10 @@ namespace sph {
 // Neighbour candidates as pairs of small clusters, after the cluster-pair scheme of GROMACS
 // (Páll & Hess 2013, Comput. Phys. Commun. 184:2641). The sorted order of NeighborRanges is cut
 // into clusters of up to kClusterSize consecutive positions within one column (stripe), which
-// are spatially compact because a column is one cutoff across and sorted by x. Every pair of
-// clusters whose bounding boxes lie within the cutoff is a tile: the pair loop computes a whole
-// i-cluster × j-cluster tile with the j-cluster's particles in the lanes of one vector, so the
-// lanes stay full whatever the lengths of the candidate runs, and masks the pairs beyond 2h.
+// are spatially compact because a column is about a cluster's width across and sorted by x. Every
+// pair of clusters whose bounding boxes lie within the cutoff is a tile: the pair loop computes a
+// whole i-cluster × j-cluster tile with the j-cluster's particles in the lanes of one vector, so
+// the lanes stay full whatever the lengths of the candidate runs, and masks the pairs beyond 2h.
 //
 // Threads and Newton's third law: the columns are grouped into chunks fixed by the scene (never
 // by the thread count). Within a chunk each pair of particles is met once, from the earlier
@@ -25,8 +25,8 @@ class ClusterPairs {
  public:
   static constexpr int kClusterSize = 8;
 
-  // `order` sorts the particles (owned and ghosts) by the cells of `grid`, whose cells are one
-  // cutoff (or more) across in y (and z) and whose columns are the runs of cells along x.
+  // `order` sorts the particles (owned and ghosts) by the cells of `grid`, whose columns are
+  // the runs of cells along x (of any width across in y and z).
   void build(const Particles& particles, const CellGrid& grid, int dimension, double cutoff);
 
   size_t clusters() const { return clusterStart_.size() - 1; }

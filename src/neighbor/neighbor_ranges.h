@@ -9,10 +9,11 @@
 namespace sph {
 
 // The pair loop's neighbour structure. All particles (owned and ghosts) are sorted into
-// columns one cutoff high (in 3D, one cutoff high and deep) and, within a column, into bins an
-// eighth of a cutoff wide along x. Consecutive sorted positions are then close in space, so
-// the sorted order cut into short pieces gives compact clusters, and the cluster pairs within
-// the cutoff (ClusterPairs) hold every pair of particles within it.
+// columns along x, about as high (and in 3D as deep) as a cluster of particles is across
+// (cellSize), and, within a column, into bins an eighth of a cutoff wide along x. Consecutive
+// sorted positions are then close in space, so the sorted order cut into short pieces gives compact
+// clusters, and the cluster pairs within the cutoff (ClusterPairs) hold every pair of particles
+// within it.
 class NeighborRanges {
  public:
   void build(const Particles& particles, int dimension, double cutoff);
@@ -23,8 +24,10 @@ class NeighborRanges {
   const ClusterPairs& clusters() const { return clusters_; }
   double cutoff() const { return cutoff_; }
 
-  // The cells the sort uses (also for ordering owned particles in memory the same way).
-  static Vec3 cellSize(int dimension, double cutoff);
+  // The cells the sort uses (also for ordering owned particles in memory the same way),
+  // from the cutoff and the owned particles' mean volume m/rho: columns from one cutoff down
+  // to a quarter of one across, so that clusters are compact in every direction.
+  static Vec3 cellSize(const Particles& particles, int dimension, double cutoff);
 
  private:
   CellGrid grid_;

@@ -117,7 +117,8 @@ void NeighborManager::rebuild(System& system) {
   // Reorder owned particles as the runs sort them, so that neighbours are close in memory
   // and, without ghosts, the pair loop's arrays are in particle order.
   CellGrid grid;
-  grid.build(P.x, P.owned(), system.dimension, NeighborRanges::cellSize(system.dimension, cutoff));
+  grid.build(P.x, P.owned(), system.dimension,
+             NeighborRanges::cellSize(P, system.dimension, cutoff));
   lastPermutation_ = grid.order();
   P.permuteOwned(lastPermutation_);
   if (comm.parallel()) {

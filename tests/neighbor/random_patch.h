@@ -14,13 +14,14 @@ inline Particles randomPatch(int dimension, int perSide, double dx, unsigned see
   std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx), unit(-1.0, 1.0);
   Particles P;
   const int nz = dimension == 3 ? perSide : 1;
+  const double volume = dimension == 3 ? dx * dx * dx : dx * dx;  // m = rho V, about
   std::int64_t id = 1;
   for (int k = 0; k < nz; ++k) {
     for (int j = 0; j < perSide; ++j) {
       for (int i = 0; i < perSide; ++i) {
         Vec3 x(i * dx + jitter(random), j * dx + jitter(random),
                dimension == 3 ? k * dx + jitter(random) : 0.0);
-        const size_t a = P.addOwned(id++, 1, x, 1e-3 * (1.0 + 0.1 * unit(random)),
+        const size_t a = P.addOwned(id++, 1, x, volume * 1000.0 * (1.0 + 0.1 * unit(random)),
                                     1000.0 * (1.0 + 0.01 * unit(random)));
         P.v[a] = Vec3(unit(random), unit(random), dimension == 3 ? unit(random) : 0.0);
         P.p[a] = 500.0 * unit(random);

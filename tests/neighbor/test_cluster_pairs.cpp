@@ -26,58 +26,63 @@ void addGhosts(Particles& P, int perSide, double dx) {
 
 TEST_CASE("cluster pairs give every owned particle each neighbour's share exactly once",
           "[neighbor]") {
+  // h = 1.3 dx and 2 dx: the columns are a cutoff across in 2D at the first, narrower than the
+  // cutoff at the second and in 3D at both (NeighborRanges::cellSize).
   for (int dimension : {2, 3}) {
-    for (bool ghosts : {false, true}) {
-      INFO(dimension << "D" << (ghosts ? ", ghosts" : ""));
-      const double dx = 0.001, cutoff = 2.86 * dx;
-      const int perSide = dimension == 2 ? 60 : 16;
-      Particles P = randomPatch(dimension, perSide, dx, 11);
-      if (ghosts) addGhosts(P, perSide, dx);
-      NeighborRanges ranges;
-      ranges.build(P, dimension, cutoff);
-      const ClusterPairs& clusters = ranges.clusters();
-      REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
-      const size_t n = P.size();
-      // shares[p * n + q]: how often particle p receives the share of its pair with q.
-      std::vector<std::uint8_t> shares(n * n, 0);
-      const auto& order = ranges.order();
-      for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
-        for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-          const std::uint32_t t0 = clusters.tileBegin(c), t1 = clusters.tileEnd(c);
-          for (std::uint32_t t = t0; t < t1; ++t) {
-            const std::uint32_t j = chunk.tiles[t];
-            const bool newton = t < clusters.newtonEnd(c);
-            for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1);
-                 ++a) {
-              if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
-              for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1);
-                   ++b) {
-                if (newton && b <= a) continue;
-                ++shares[order[a] * n + order[b]];
-                if (newton) ++shares[order[b] * n + order[a]];
+    for (const double cutoffInDx : {2.86, 4.4}) {
+      for (bool ghosts : {false, true}) {
+        INFO(dimension << "D, cutoff " << cutoffInDx << " dx" << (ghosts ? ", ghosts" : ""));
+        const double dx = 0.001, cutoff = cutoffInDx * dx;
+        const int perSide = dimension == 2 ? 60 : 16;
+        Particles P = randomPatch(dimension, perSide, dx, 11);
+        if (ghosts) addGhosts(P, perSide, dx);
+        NeighborRanges ranges;
+        ranges.build(P, dimension, cutoff);
+        const ClusterPairs& clusters = ranges.clusters();
+        REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
+        const size_t n = P.size();
+        // shares[p * n + q]: how often particle p receives the share of its pair with q.
+        std::vector<std::uint8_t> shares(n * n, 0);
+        const auto& order = ranges.order();
+        for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
+          for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+            const std::uint32_t t0 = clusters.tileBegin(c), t1 = clusters.tileEnd(c);
+            for (std::uint32_t t = t0; t < t1; ++t) {
+              const std::uint32_t j = chunk.tiles[t];
+              const bool newton = t < clusters.newtonEnd(c);
+              for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1);
+                   ++a) {
+                if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
+                for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1);
+                     ++b) {
+                  if (newton && b <= a) continue;
+                  ++shares[order[a] * n + order[b]];
+                  if (newton) ++shares[order[b] * n + order[a]];
+                }
               }
             }
           }
         }
-      }
-      size_t pairs = 0;
-      for (size_t p = 0; p < P.owned(); ++p) {
-        for (size_t q = 0; q < n; ++q) {
-          const std::uint8_t count = shares[p * n + q];
-          if (count > 1)
-            FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
-          if (q == p || (P.x[p] - P.x[q]).norm() >= cutoff) continue;
-          ++pairs;
-          if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
+        size_t pairs = 0;
+        for (size_t p = 0; p < P.owned(); ++p) {
+          for (size_t q = 0; q < n; ++q) {
+            const std::uint8_t count = shares[p * n + q];
+            if (count > 1)
+              FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
+            if (q == p || (P.x[p] - P.x[q]).norm() >= cutoff) continue;
+            ++pairs;
+            if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
+          }
         }
+        CHECK(pairs > 10 * P.owned());
+        // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
+        // cutoff, each pair counted from both sides. Measured at 2.86 dx: 1.46 in 2D, 1.74 in 3D
+        // (1.92 with columns a cutoff across in 3D); 1.48 and 2.05 with ghosts; at 4.4 dx 1.08
+        // and 1.25. A box of 3 x 3 cells of the cutoff would give 2.9 and 6.4.
+        const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
+        INFO("tile lanes per pair within the cutoff " << lanesPerPair);
+        CHECK(lanesPerPair < (dimension == 2 ? 1.6 : 1.85) + (ghosts ? 0.25 : 0.0));
       }
-      CHECK(pairs > 10 * P.owned());
-      // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
-      // cutoff, each pair counted from both sides (measured 1.46 in 2D, 1.92 in 3D; 1.48 and
-      // 2.29 with ghosts; a box of 3 x 3 cells of the cutoff would give 2.9 and 6.4).
-      const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
-      INFO("tile lanes per pair within the cutoff " << lanesPerPair);
-      CHECK(lanesPerPair < (dimension == 2 ? 1.6 : 2.5));
     }
   }
 }
