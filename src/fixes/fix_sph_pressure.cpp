@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "core/error.h"
 #include "run/run_context.h"
@@ -29,22 +31,56 @@ void FixSphPressure::contribute(PhysicsConfig& config) const {
   if (eos_.kind == EosKind::IdealGas) config.energy = true;
 }
 
+namespace {
+// The equation of state over the group in one pass that vectorises: every particle's state is
+// computed (`state(i)`), and a select keeps the old values outside the group or the density
+// range, since a branch would keep the loop scalar (its square root then dominates it).
+// Returns n - i for the first particle of the group out of range, or -1.
+template <typename State>
+std::int64_t applyEos(Particles& P, std::uint32_t bit, double lo, double hi, State state) {
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  const std::uint32_t* mask = P.groupMask.data();
+  const double* rho = P.rho.data();
+  double* p = P.p.data();
+  double* c = P.soundSpeed.data();
+  std::int64_t bad = -1;
+  // firstprivate: each thread's copy of the state's parameters lives in registers; read
+  // through the shared one, they might alias the stores and the loop would stay scalar.
+#pragma omp parallel for simd schedule(static) reduction(max : bad) firstprivate(state)
+  for (std::int64_t i = 0; i < n; ++i) {
+    // & rather than &&: a comparison that may not be evaluated is a branch.
+    const bool member = (mask[i] & bit) != 0;
+    const bool inRange = (rho[i] > 0.0) & (rho[i] >= lo) & (rho[i] <= hi);
+    const PressureState s = state(i);
+    const double oldP = p[i], oldC = c[i];
+    p[i] = member & inRange ? s.p : oldP;
+    c[i] = member & inRange ? s.soundSpeed : oldC;
+    bad = std::max(bad, member & !inRange ? n - i : std::int64_t{-1});
+  }
+  return bad;
+}
+}  // namespace
+
 void FixSphPressure::preForce(RunContext& context) {
   Particles& P = context.system.particles;
   const bool bounded = eos_.kind == EosKind::Tait || eos_.kind == EosKind::Relativ;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  std::int64_t bad = -1;  // the first particle with a density out of range
-#pragma omp parallel for schedule(static) reduction(max : bad)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!(P.groupMask[i] & groupBit())) continue;
-    const double rho = P.rho[i];
-    if (!(rho > 0.0) || (bounded && (rho < 0.5 * eos_.rho0 || rho > 2.0 * eos_.rho0))) {
-      bad = std::max(bad, n - i);  // max of n - i picks the smallest index
-      continue;
-    }
-    const PressureState state = evaluateEos(eos_, rho, P.e[i]);
-    P.p[i] = state.p;
-    P.soundSpeed[i] = state.soundSpeed;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double lo = bounded ? 0.5 * eos_.rho0 : -inf, hi = bounded ? 2.0 * eos_.rho0 : inf;
+  const double* rho = P.rho.data();
+  const double* e = P.e.data();
+  const EosParams eos = eos_;
+  std::int64_t bad = -1;
+  // The common cases each in a loop of their own, which vectorises.
+  if (eos.kind == EosKind::Tait && eos.gamma == 7.0) {
+    bad =
+        applyEos(P, groupBit(), lo, hi, [=](std::int64_t i) { return evaluateTait7(eos, rho[i]); });
+  } else if (eos.kind == EosKind::IdealGas) {
+    bad = applyEos(P, groupBit(), lo, hi,
+                   [=](std::int64_t i) { return evaluateEos(eos, rho[i], e[i]); });
+  } else {
+    bad = applyEos(P, groupBit(), lo, hi,
+                   [=](std::int64_t i) { return evaluateEos(eos, rho[i], 0.0); });
   }
   if (bad > 0) {
     const size_t i = static_cast<size_t>(n - bad);

@@ -22,13 +22,20 @@ struct PressureState {
   double soundSpeed;
 };
 
+// Tait with γ = 7 (water), by multiplication: std::pow is a visible share of a step, and a
+// loop calling it does not vectorise.
+inline PressureState evaluateTait7(const EosParams& eos, double rho) {
+  const double ratio = rho / eos.rho0, r2 = ratio * ratio;
+  const double powered = r2 * r2 * r2 * ratio;
+  return {eos.B * (powered - 1.0) + eos.p0, std::sqrt(7.0 * eos.B / eos.rho0 * powered / ratio)};
+}
+
 inline PressureState evaluateEos(const EosParams& eos, double rho, double e) {
   switch (eos.kind) {
     case EosKind::Tait: {
+      if (eos.gamma == 7.0) return evaluateTait7(eos, rho);
       const double ratio = rho / eos.rho0;
-      // γ = 7 (water) by multiplication: std::pow is a visible share of a step.
-      const double r2 = ratio * ratio;
-      const double powered = eos.gamma == 7.0 ? r2 * r2 * r2 * ratio : std::pow(ratio, eos.gamma);
+      const double powered = std::pow(ratio, eos.gamma);
       return {eos.B * (powered - 1.0) + eos.p0,
               std::sqrt(eos.B * eos.gamma / eos.rho0 * powered / ratio)};
     }
