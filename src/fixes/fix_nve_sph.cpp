@@ -5,6 +5,12 @@
 namespace sph {
 
 namespace {
+// Both halves update every particle and keep the old values outside the group by a select
+// (`member ? new : old`): a branch, or a store that may not happen, keeps the loops scalar.
+// omp simd: the arrays are distinct, so no iteration depends on another. firstprivate pointer
+// arrays: read from the shared ones, they are loaded again after every store (which might
+// have changed them), and under the select's mask, which does not vectorise.
+
 // The first half of the step for the group's particles, in one pass over them: the kick-drift
 // of the moving ones (per component: a 2D scene does no z work), and the half and full steps
 // of ρ and e where the scene evolves them.
@@ -17,24 +23,28 @@ void initialStep(Particles& P, double dt, std::uint32_t bit) {
   double *rho = P.rho.data(), *rhoHalf = P.rhoHalf.data(), *e = P.e.data(), *eHalf = P.eHalf.data();
   const double *drho = P.drho.data(), *de = P.de.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for simd schedule(static) firstprivate(x, v, f, vHalf)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (!(mask[i] & bit)) continue;
+    const bool member = (mask[i] & bit) != 0;
     if constexpr (Move) {
       for (int d = 0; d < Dim; ++d) {
+        const double xOld = x[d][i], vOld = v[d][i], halfOld = vHalf[d][i];
         const double a = f[d][i] / mass[i];
-        vHalf[d][i] = v[d][i] + 0.5 * dt * a;
-        x[d][i] += dt * vHalf[d][i];
-        v[d][i] += dt * a;
+        const double half = vOld + 0.5 * dt * a;
+        vHalf[d][i] = member ? half : halfOld;
+        x[d][i] = member ? xOld + dt * half : xOld;
+        v[d][i] = member ? vOld + dt * a : vOld;
       }
     }
     if constexpr (Continuity) {
-      rhoHalf[i] = rho[i] + 0.5 * dt * drho[i];
-      rho[i] += dt * drho[i];
+      const double old = rho[i], halfOld = rhoHalf[i];
+      rhoHalf[i] = member ? old + 0.5 * dt * drho[i] : halfOld;
+      rho[i] = member ? old + dt * drho[i] : old;
     }
     if constexpr (Energy) {
-      eHalf[i] = e[i] + 0.5 * dt * de[i];
-      e[i] += dt * de[i];
+      const double old = e[i], halfOld = eHalf[i];
+      eHalf[i] = member ? old + 0.5 * dt * de[i] : halfOld;
+      e[i] = member ? old + dt * de[i] : old;
     }
   }
 }
@@ -49,14 +59,23 @@ void finalStep(Particles& P, double dt, std::uint32_t bit) {
   const double *rhoHalf = P.rhoHalf.data(), *eHalf = P.eHalf.data(), *drho = P.drho.data(),
                *de = P.de.data();
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for simd schedule(static) firstprivate(v, f, vHalf)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (!(mask[i] & bit)) continue;
+    const bool member = (mask[i] & bit) != 0;
     if constexpr (Move) {
-      for (int d = 0; d < Dim; ++d) v[d][i] = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i];
+      for (int d = 0; d < Dim; ++d) {
+        const double kicked = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i], old = v[d][i];
+        v[d][i] = member ? kicked : old;
+      }
     }
-    if constexpr (Continuity) rho[i] = rhoHalf[i] + 0.5 * dt * drho[i];
-    if constexpr (Energy) e[i] = eHalf[i] + 0.5 * dt * de[i];
+    if constexpr (Continuity) {
+      const double updated = rhoHalf[i] + 0.5 * dt * drho[i], old = rho[i];
+      rho[i] = member ? updated : old;
+    }
+    if constexpr (Energy) {
+      const double updated = eHalf[i] + 0.5 * dt * de[i], old = e[i];
+      e[i] = member ? updated : old;
+    }
   }
 }
 
