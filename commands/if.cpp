@@ -13,9 +13,6 @@
 namespace sph::commands {
 
 namespace {
-// LAMMPS's if compares two words as strings when they are not numbers: `if "${mode} == fast"`.
-// A condition of the form WORD == WORD or WORD != WORD where neither word is a number, a
-// thermo keyword or a v_/c_ reference is such a comparison; anything else is an expression.
 // The end of a word [A-Za-z_][A-Za-z0-9_./:-]* that starts at `pos`, or `pos` itself where
 // none starts there.
 size_t wordEnd(const std::string& s, size_t pos) {
@@ -34,6 +31,9 @@ size_t skipSpace(const std::string& s, size_t pos) {
   return pos;
 }
 
+// LAMMPS's if compares two words as strings when they are not numbers: `if "${mode} == fast"`.
+// A condition of the form WORD == WORD or WORD != WORD where neither word is a number, a
+// thermo keyword or a v_/c_ reference is such a comparison; anything else is an expression.
 std::optional<bool> stringComparison(Session& session, const std::string& condition) {
   const size_t aBegin = skipSpace(condition, 0), aEnd = wordEnd(condition, aBegin);
   const size_t op = skipSpace(condition, aEnd);

@@ -235,7 +235,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   // The set-up (neighbours, first forces) already on the budget's threads; the asked-for
   // count again after the run, also when it fails.
   ThreadBudget& threads = threadBudget();
-  threads.startRun();
+  threads.startRun(static_cast<std::int64_t>(system_.particles.owned()));
   struct EndRun {
     ThreadBudget& budget;
     ~EndRun() { budget.endRun(); }
@@ -254,7 +254,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     const Decomposition& D = system_.decomposition;
     log.message(fmt::format(
         "Setting up run: {} particles ({} ghosts), {} candidate neighbour pairs, cutoff {:.6g} m "
-        "(skin {:.6g} m), {}{} OpenMP threads{}",
+        "(skin {:.6g} m), {}{} OpenMP threads{}{}",
         comm.sum(static_cast<std::int64_t>(system_.particles.owned())),
         comm.sum(static_cast<std::int64_t>(system_.particles.ghosts())),
         static_cast<std::uint64_t>(comm.sum(neighbors_.candidatePairs())),
@@ -263,6 +263,10 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
                                       D.grid()[1], D.grid()[2])
                         : "",
         threads.requested(),
+        threads.sizeCap() < threads.requested()
+            ? fmt::format(" (at most {} for these particles: {} each at least)", threads.sizeCap(),
+                          ThreadBudget::kParticlesPerThread)
+            : "",
         !continuation_                   ? ""
         : neighbors_.neighborsReplayed() ? "; continues the last run (its neighbours and forces)"
                                          : "; continues the last run (its forces; neighbours "

@@ -48,7 +48,7 @@ ThreadBudget& threadBudget() {
   return budget;
 }
 
-void ThreadBudget::startRun() {
+void ThreadBudget::startRun(std::int64_t particles) {
   if (!initialised_) {
     initialised_ = true;
     const char* fixed = std::getenv("SPH_FIXED_THREADS");
@@ -58,7 +58,14 @@ void ThreadBudget::startRun() {
   }
   const int requested = omp_get_max_threads();
   if (requested != requested_) {
-    requested_ = cap_ = current_ = requested;
+    requested_ = cap_ = loadCap_ = current_ = requested;
+    phase_ = Phase::OnCap, trialSeconds_ = 0.0, trialSteps_ = 0;
+  }
+  sizeCap_ = enabled_ ? static_cast<int>(std::clamp<std::int64_t>(particles / kParticlesPerThread,
+                                                                  1, requested_))
+                      : requested_;
+  if (const int cap = std::min(loadCap_, sizeCap_); cap != cap_) {
+    cap_ = current_ = cap;
     phase_ = Phase::OnCap, trialSeconds_ = 0.0, trialSteps_ = 0;
   }
   loadReducedSteps_ = fasterReducedSteps_ = 0;
@@ -141,7 +148,8 @@ void ThreadBudget::sampleLoad(std::chrono::steady_clock::time_point now) {
       std::max(0.0, (s->busySeconds - last_->busySeconds) - (s->ownSeconds - last_->ownSeconds)) /
       wall;
   last_ = s;
-  const int cap = choose(requested_, static_cast<int>(cpus_.size()), others);
+  loadCap_ = choose(requested_, static_cast<int>(cpus_.size()), others);
+  const int cap = std::min(loadCap_, sizeCap_);
   if (cap == cap_) return;
   // Another process came or went: time the new cap afresh.
   cap_ = cap, phase_ = Phase::OnCap;
@@ -161,7 +169,7 @@ void ThreadBudget::beforeStep() {
   }
   stepStart_ = std::chrono::steady_clock::now();
   fewest_ = std::min(fewest_, cap_);
-  if (cap_ < requested_) ++loadReducedSteps_;
+  if (loadCap_ < std::min(requested_, sizeCap_)) ++loadReducedSteps_;
   if (phase_ == Phase::Settled && current_ < cap_) ++fasterReducedSteps_;
 }
 

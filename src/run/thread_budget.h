@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -21,19 +22,28 @@ namespace sph {
 // budget times a tenth of a second of steps on one thread against as long on the cap and keeps
 // the faster, trying again every few seconds of steps.
 //
+// Small scenes. A step of fewer than kParticlesPerThread particles per thread spends more in
+// the fork and join of its parallel loops than the threads gain (scenes of 1 200 to 1 400
+// particles ran slower on two threads than on one, 2 000 and more faster), so the budget takes
+// no more threads than that many particles each, without a timing trial.
+//
 // The OpenMP thread count is the process's, and so is the budget (threadBudget()): what it
 // learnt carries over from one run to the next, which matters for scripts that run many short
 // runs. Between runs the count is the one asked for.
 class ThreadBudget {
  public:
+  static constexpr std::int64_t kParticlesPerThread = 800;
+
   // Around each run: startRun takes the count asked for (omp_get_max_threads()) and sets the
-  // budget's; endRun puts the asked-for count back.
-  void startRun();
+  // budget's for a run of `particles` (this process's); endRun puts the asked-for count back.
+  void startRun(std::int64_t particles);
   void endRun();
   // Called before each step of a run.
   void beforeStep();
 
   int requested() const { return requested_; }
+  // The most threads the run's particle count allows (requested() where it allows as many).
+  int sizeCap() const { return std::min(sizeCap_, requested_); }
   // Over the current run: steps under a cap set by other processes' use, the fewest threads
   // then, and steps on one thread below the cap because that was faster.
   std::int64_t loadReducedSteps() const { return loadReducedSteps_; }
@@ -59,7 +69,8 @@ class ThreadBudget {
 
   enum class Phase { OnCap, OnOne, Settled };
   bool initialised_ = false, enabled_ = false;
-  int requested_ = 1, cap_ = 1, current_ = 1, fewest_ = 1;
+  // cap_: the smaller of loadCap_ (the CPUs other processes leave) and sizeCap_ (the particles).
+  int requested_ = 1, cap_ = 1, loadCap_ = 1, sizeCap_ = 1, current_ = 1, fewest_ = 1;
   std::vector<int> cpus_;  // the CPUs of this process's affinity mask
   std::optional<Sample> last_;
   // The timing trial: the time inside steps (not between runs) and the steps.

@@ -371,7 +371,7 @@ State stirredPatch(int threads) {
   REQUIRE(omp_get_max_threads() == threads);
   TestSession t;
   System& s = t.session().system();
-  patchScene(s, 30, 0.001);
+  patchScene(s, 40, 0.001);  // 1600 particles: enough for two threads (ThreadBudget)
   test::randomVelocities(s, 0.5, 11);
   const auto error = t.run(
       "pair_style sph wendland 0.0013 artVisc 0.1 0.2 20 1.69e-8 tensCorr 0.2 0.001 "
@@ -383,6 +383,7 @@ State stirredPatch(int threads) {
   REQUIRE_FALSE(error);
   REQUIRE(s.step == 40);
   CHECK(t.output().find(fmt::format(" {} OpenMP threads", threads)) != std::string::npos);
+  CHECK(t.output().find("(at most") == std::string::npos);
   return sorted(s);
 }
 }  // namespace

@@ -84,3 +84,29 @@ TEST_CASE("a run beside busy processes takes fewer threads, with the same result
   CHECK(thermo(alone.out).size() > 100);
   CHECK(thermo(shared.out) == thermo(alone.out));
 }
+
+TEST_CASE("a scene of too few particles per thread runs on fewer threads", "[run]") {
+  sphtest::TempDir dir;
+  // 21 x 21 = 441 particles: fewer than 800 for a second thread.
+  std::string script = kScript;
+  script.replace(script.find("region fill block 0 60 0 60"), 27, "region fill block 0 20 0 20");
+  script.replace(script.find("run 3000"), 8, "run 200");
+  sphtest::RunOptions options;
+  options.input = script;
+  options.dir = dir.path();
+  options.env = {{"OMP_NUM_THREADS", "2"}};
+  const sphtest::RunResult small =
+      sphtest::runProgram(sphtest::sphBinary(), {"-log", "none"}, options);
+  REQUIRE(small.status == 0);
+  INFO(small.out);
+  CHECK(small.out.find("Setting up run: 441 particles") != std::string::npos);
+  CHECK(small.out.find("2 OpenMP threads (at most 1 for these particles: 800 each at least)") !=
+        std::string::npos);
+  // The same bits as on one thread, as always.
+  options.env = {{"OMP_NUM_THREADS", "1"}};
+  const sphtest::RunResult one =
+      sphtest::runProgram(sphtest::sphBinary(), {"-log", "none"}, options);
+  REQUIRE(one.status == 0);
+  CHECK(thermo(small.out) == thermo(one.out));
+  CHECK(thermo(one.out).size() > 30);
+}
