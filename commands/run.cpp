@@ -77,9 +77,10 @@ percentage, steps/s and the time left (never in the log or in piped output). The
 with a summary: loop time, steps/s, particle-steps/s and neighbour-list builds.
 
 Threads: a run takes the OpenMP threads asked for (OMP_NUM_THREADS; all CPUs by default)
-but fewer while other processes keep the CPUs busy, and one where that is faster (steps of a
-few milliseconds); results are the same bit for bit whatever the count, and the summary says
-when it took fewer. SPH_FIXED_THREADS=1 in the environment keeps the count asked for.
+but fewer while other processes keep the CPUs busy, one where that is faster (steps of a few
+milliseconds), and no more than one per 800 particles (the run header says so); results are
+the same bit for bit whatever the count, and the summary says when it took fewer.
+SPH_FIXED_THREADS=1 in the environment keeps the count asked for.
 
 With every M, the run is split into chunks of M steps and each quoted command runs after
 each chunk (NULL for none), as in LAMMPS; each chunk is set up anew (neighbour lists and

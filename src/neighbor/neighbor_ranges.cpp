@@ -17,17 +17,23 @@ double meanVolume(const Particles& P) {
 }  // namespace
 
 Vec3 NeighborRanges::cellSize(const Particles& P, int dimension, double cutoff) {
-  // A cluster is compact in every direction when its column is about as wide as
-  // kClusterSize particles in a square (a cube) are: sqrt(8) spacings in 2D, 2 in 3D. The
-  // cutoff over a multiple of 1/4 keeps the rounding of the mean from moving the width.
+  // In 2D a column one cutoff across holds about 3 particles across at h = 1.3 dx, so that a
+  // cluster of 8 is about as long as it is wide. Narrower columns at larger h save a few
+  // percent of the lanes (2.4 % in the Taylor-Green case, 4 % on a jittered lattice at
+  // h = 2 dx) but change the order of the sums, which the validation cases with particle
+  // shifting amplify far beyond rounding; so 2D keeps them.
+  if (dimension == 2) return Vec3(0.125 * cutoff, cutoff, 1.0);
+  // In 3D such a column holds about 8 particles per layer, and a cluster would be a flat slice.
+  // It is compact when its column is about as wide as a cube of kClusterSize particles: 2
+  // spacings. The cutoff over a multiple of 1/4 keeps the rounding of the mean from moving the
+  // width.
   double split = 1.0;
   if (const double volume = meanVolume(P); volume > 0.0) {
-    const double width =
-        std::pow(static_cast<double>(ClusterPairs::kClusterSize) * volume, 1.0 / dimension);
+    const double width = std::cbrt(static_cast<double>(ClusterPairs::kClusterSize) * volume);
     split = std::clamp(std::round(4.0 * cutoff / width) / 4.0, 1.0, 4.0);
   }
   const double across = cutoff / split;
-  return Vec3(0.125 * cutoff, across, dimension == 3 ? across : 1.0);
+  return Vec3(0.125 * cutoff, across, across);
 }
 
 void NeighborRanges::build(const Particles& P, int dimension, double cutoff) {

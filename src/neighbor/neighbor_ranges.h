@@ -9,8 +9,9 @@
 namespace sph {
 
 // The pair loop's neighbour structure. All particles (owned and ghosts) are sorted into
-// columns along x, about as high (and in 3D as deep) as a cluster of particles is across
-// (cellSize), and, within a column, into bins an eighth of a cutoff wide along x. Consecutive
+// columns along x (one cutoff high in 2D; in 3D about as high and deep as a cluster of
+// particles is across: cellSize), and, within a column, into bins an eighth of a cutoff wide
+// along x. Consecutive
 // sorted positions are then close in space, so the sorted order cut into short pieces gives compact
 // clusters, and the cluster pairs within the cutoff (ClusterPairs) hold every pair of particles
 // within it.
@@ -24,9 +25,10 @@ class NeighborRanges {
   const ClusterPairs& clusters() const { return clusters_; }
   double cutoff() const { return cutoff_; }
 
-  // The cells the sort uses (also for ordering owned particles in memory the same way),
-  // from the cutoff and the owned particles' mean volume m/rho: columns from one cutoff down
-  // to a quarter of one across, so that clusters are compact in every direction.
+  // The cells the sort uses (also for ordering owned particles in memory the same way): in 3D
+  // from the cutoff and the owned particles' mean volume m/rho, columns from one cutoff down
+  // to a quarter of one across, so that clusters are compact in every direction; in 2D
+  // columns one cutoff across.
   static Vec3 cellSize(const Particles& particles, int dimension, double cutoff);
 
  private:

@@ -26,8 +26,8 @@ void addGhosts(Particles& P, int perSide, double dx) {
 
 TEST_CASE("cluster pairs give every owned particle each neighbour's share exactly once",
           "[neighbor]") {
-  // h = 1.3 dx and 2 dx: the columns are a cutoff across in 2D at the first, narrower than the
-  // cutoff at the second and in 3D at both (NeighborRanges::cellSize).
+  // h = 1.3 dx and 2 dx: the columns are a cutoff across in 2D, and narrower than the cutoff in
+  // 3D (a cutoff / 1.5 and / 2.25; NeighborRanges::cellSize).
   for (int dimension : {2, 3}) {
     for (const double cutoffInDx : {2.86, 4.4}) {
       for (bool ghosts : {false, true}) {
@@ -77,7 +77,7 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
         CHECK(pairs > 10 * P.owned());
         // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
         // cutoff, each pair counted from both sides. Measured at 2.86 dx: 1.46 in 2D, 1.74 in 3D
-        // (1.92 with columns a cutoff across in 3D); 1.48 and 2.05 with ghosts; at 4.4 dx 1.08
+        // (1.92 with columns a cutoff across in 3D); 1.48 and 2.05 with ghosts; at 4.4 dx 1.12
         // and 1.25. A box of 3 x 3 cells of the cutoff would give 2.9 and 6.4.
         const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
         INFO("tile lanes per pair within the cutoff " << lanesPerPair);
