@@ -9,10 +9,6 @@
 namespace sph::commands {
 
 namespace {
-std::string kernelName(KernelKind k) {
-  return k == KernelKind::Wendland ? "wendland" : "cubicspline";
-}
-
 std::string pairText(const System& s) {
   if (!s.pair) return "pair style: none\n";
   const PairSphParams& p = *s.pair;

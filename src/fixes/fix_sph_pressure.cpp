@@ -88,9 +88,7 @@ void FixSphPressure::preForce(RunContext& context) {
         "step {}: particle {} has density {:.6g} kg/m^3, outside {} (fix {} {}); reduce the "
         "time step or raise the sound speed",
         context.system.step, P.id[i], P.rho[i],
-        bounded ? fmt::format("[{}, {}]", 0.5 * eos_.rho0, 2.0 * eos_.rho0)
-                : std::string("(0, inf)"),
-        id(), describe()));
+        bounded ? fmt::format("[{}, {}]", lo, hi) : std::string("(0, inf)"), id(), describe()));
   }
 }
 

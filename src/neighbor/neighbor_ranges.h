@@ -11,10 +11,9 @@ namespace sph {
 // The pair loop's neighbour structure. All particles (owned and ghosts) are sorted into
 // columns along x (one cutoff high in 2D; in 3D about as high and deep as a cluster of
 // particles is across: cellSize), and, within a column, into bins an eighth of a cutoff wide
-// along x. Consecutive
-// sorted positions are then close in space, so the sorted order cut into short pieces gives compact
-// clusters, and the cluster pairs within the cutoff (ClusterPairs) hold every pair of particles
-// within it.
+// along x. Consecutive sorted positions are then close in space, so the sorted order cut into
+// short pieces gives compact clusters, and the cluster pairs within the cutoff (ClusterPairs)
+// hold every pair of particles within it.
 class NeighborRanges {
  public:
   void build(const Particles& particles, int dimension, double cutoff);

@@ -118,8 +118,7 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
     if (terms & bit) names += (names.empty() ? "" : " + ") + std::string(word);
   }
   if (names.empty()) names = "pressure only";
-  return fmt::format("{} {}D over {}, {} {}",
-                     pair.kernel == KernelKind::Wendland ? "wendland" : "cubicspline", dimension,
+  return fmt::format("{} {}D over {}, {} {}", kernelName(pair.kernel), dimension,
                      indexList ? "the index list" : "cluster pairs",
                      isCompiled(terms) ? "compiled for" : "generic loop (not compiled) for", names);
 }

@@ -4,6 +4,10 @@
 
 namespace sph {
 
+const char* kernelName(KernelKind kernel) {
+  return kernel == KernelKind::Wendland ? "wendland" : "cubicspline";
+}
+
 std::string ArtificialViscosity::describe() const {
   return fmt::format("artVisc {} {} {} {}", alpha, beta, soundSpeed, eta2);
 }
@@ -18,8 +22,7 @@ std::string LaminarViscosity::describe() const {
 }
 
 std::string PairSphParams::describe() const {
-  std::string out =
-      fmt::format("{} {}", kernel == KernelKind::Wendland ? "wendland" : "cubicspline", h);
+  std::string out = fmt::format("{} {}", kernelName(kernel), h);
   if (artVisc) out += " " + artVisc->describe();
   if (tensCorr) out += " " + tensCorr->describe();
   if (laminarVisc) out += " " + laminarVisc->describe();

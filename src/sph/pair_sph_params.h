@@ -5,6 +5,8 @@
 namespace sph {
 
 enum class KernelKind { CubicSpline, Wendland };
+// The kernel's name as pair_style writes it: "cubicspline" or "wendland".
+const char* kernelName(KernelKind kernel);
 
 // Monaghan (1992) artificial viscosity Π_ab = (-α c μ + β μ²)/ρ̄ for approaching pairs, with
 // μ = H v·r/(r² + η²). `eta2` is η² itself (it is added to r²).
