@@ -38,39 +38,20 @@ void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uin
 }  // namespace
 
 namespace {
-// The Term bits of a scene.
-unsigned termsOf(const PairSphParams& pair, const PhysicsConfig& config) {
-  unsigned terms = 0;
-  if (pair.artVisc) terms |= kArtVisc;
-  if (pair.tensCorr) terms |= kTensCorr;
-  if (pair.laminarVisc) terms |= kLaminar;
-  if (config.continuity) terms |= kContinuity;
-  if (config.energy) terms |= kEnergy;
-  if (config.diffusionDelta) terms |= kDiffusion;
-  return terms;
-}
-
 // The loop for the scene's terms over either neighbour structure.
 void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ranges,
                 const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                 double deltaP, PairArrays& arrays, PairLoopPath path) {
-  const unsigned terms = termsOf(pair, config);
+  const PairTermSource source{pair, config, dimension, deltaP};
+  const unsigned terms = PairTermTypes::active(source);
   const bool generic = path == PairLoopPath::Generic || !isCompiled(terms);
-  PairArrays::Needs needs;
-  LoopData data{arrays, list, ranges, P, Reactions{}, terms, pair.h, 0, 0, 0, 0, 0, 0, 0};
-  if (pair.artVisc) {
-    data.alpha = pair.artVisc->alpha, data.beta = pair.artVisc->beta;
-    data.cab = pair.artVisc->soundSpeed, data.eta2 = pair.artVisc->eta2;
-  }
-  if (pair.tensCorr) {
-    data.invWdp = 1.0 / kernelValue(pair.kernel, dimension, pair.h, deltaP);
-    needs.tensile = true, needs.tensileEpsilon = pair.tensCorr->epsilon;
-  }
-  if (pair.laminarVisc) data.nu = pair.laminarVisc->nu;
-  if (config.diffusionDelta) data.delta = *config.diffusionDelta, needs.diffusion = true;
-  needs.velocity = terms & (kArtVisc | kLaminar | kContinuity | kEnergy);
+  LoopData data{arrays, list, ranges, P, Reactions{}, terms, source};
   // The generic loop reads every array (R = 0 where tensCorr is off).
-  if (generic) needs.velocity = needs.tensile = needs.diffusion = true;
+  const TermReads reads = PairTermTypes::reads(generic ? kAllTerms : terms);
+  PairArrays::Needs needs;
+  needs.velocity = reads.velocity, needs.tensile = reads.tensileR;
+  needs.soundSpeed = reads.soundSpeed, needs.volume = reads.volume;
+  PairTermTypes::forEach([&]<typename Term>() { Term::configureArrays(needs, source); });
   // The cluster traversal reads whole windows of ClusterPairs::kClusterSize entries, ending at
   // the last entry at the latest: a scene with fewer particles gets padding entries.
   const size_t minimum = ClusterPairs::kClusterSize;
@@ -93,7 +74,8 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
       sorted.resize(P.size() + padding);
       return sorted.data();
     };
-    const bool density = terms & (kContinuity | kDiffusion), energy = terms & kEnergy;
+    const TermWrites writes = PairTermTypes::writes(terms);
+    const bool density = writes.density(), energy = writes.energy;
     data.reactions = Reactions{sums(0, true, true, f[0]), sums(1, true, true, f[1]),
                                sums(2, dimension == 3, dimension == 3, f[2]),
                                sums(3, density, density || generic, P.drho.data()),
@@ -109,14 +91,13 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
 
 std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                              bool indexList) {
-  const unsigned terms = termsOf(pair, config);
+  const unsigned terms = PairTermTypes::active({pair, config, dimension, 0.0});
   std::string names;
-  const std::pair<unsigned, const char*> words[] = {
-      {kArtVisc, "artVisc"},       {kTensCorr, "tensCorr"}, {kLaminar, "laminarVisc"},
-      {kContinuity, "continuity"}, {kEnergy, "energy"},     {kDiffusion, "density diffusion"}};
-  for (const auto& [bit, word] : words) {
-    if (terms & bit) names += (names.empty() ? "" : " + ") + std::string(word);
-  }
+  PairTermTypes::forEach([&]<typename Term>() {
+    if (terms & PairTermTypes::bit<Term>()) {
+      names += (names.empty() ? "" : " + ") + std::string(Term::kName);
+    }
+  });
   if (names.empty()) names = "pressure only";
   return fmt::format("{} {}D over {}, {} {}", kernelName(pair.kernel), dimension,
                      indexList ? "the index list" : "cluster pairs",

@@ -45,12 +45,16 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   } else {
     release(tensileR);
   }
-  if (needs.diffusion) {
+  if (needs.soundSpeed) {
     if (inPlace) release(soundSpeed);
     view.soundSpeed = inPlace ? P.soundSpeed.data() : size(soundSpeed, 0.0);
+  } else {
+    release(soundSpeed);
+  }
+  if (needs.volume) {
     view.volume = size(volume, 0.0);
   } else {
-    release(soundSpeed), release(volume);
+    release(volume);
   }
   const std::uint32_t* from = order ? order->data() : nullptr;
 #pragma omp parallel for schedule(static)
@@ -64,11 +68,11 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
       }
       rho[k] = r;
       mass[k] = P.mass[i];
-      if (needs.diffusion) soundSpeed[k] = P.soundSpeed[i];
+      if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
     }
     pOverRho2[k] = p * inverseRho2;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.diffusion) volume[k] = P.mass[i] / r;
+    if (needs.volume) volume[k] = P.mass[i] / r;
   }
 }
 

@@ -32,7 +32,7 @@ struct PairArrays {
   std::array<std::vector<double>, 5> reactions;
 
   struct Needs {
-    bool velocity = false, tensile = false, diffusion = false;  // diffusion: c and m/ρ
+    bool velocity = false, tensile = false, soundSpeed = false, volume = false;  // volume: m/ρ
     double tensileEpsilon = 0.0;
   };
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):

@@ -11,19 +11,9 @@
 #include "particles/particles.h"
 #include "sph/kernels.h"
 #include "sph/pair_arrays.h"
+#include "sph/pair_terms/pair_term_list.h"
 
 namespace sph::pair_loop {
-
-// The pair terms a scene can switch on, one bit each.
-enum Term : unsigned {
-  kArtVisc = 1u << 0,
-  kTensCorr = 1u << 1,
-  kLaminar = 1u << 2,
-  kContinuity = 1u << 3,
-  kEnergy = 1u << 4,
-  kDiffusion = 1u << 5,
-  kAllTerms = 1u << 6,
-};
 
 // The combinations of terms compiled as loops of their own, so that a term that is off costs
 // them nothing: those of the examples, the validation cases, the bench and the tests. Any other
@@ -31,21 +21,36 @@ enum Term : unsigned {
 // neutral parameters and adds exact zeros) and stores only what the scene's terms produce. A new
 // combination that matters for speed is one more entry here.
 inline constexpr unsigned kCompiledTerms[] = {
-    0,                                    // pressure only
-    kArtVisc,                             // summation density
-    kLaminar,                             // summation density (Taylor–Green)
-    kTensCorr | kLaminar,                 // summation density (tension)
-    kContinuity,                          // the bench without optional terms
-    kArtVisc | kContinuity,               // dam breaks, tanks, drops
-    kArtVisc | kTensCorr | kContinuity,   // the bench's terms sweep
-    kLaminar | kContinuity,               // Poiseuille, Couette, Taylor–Green
-    kArtVisc | kLaminar | kContinuity,    // the bench's terms sweep
-    kArtVisc | kContinuity | kDiffusion,  // δ-SPH dam breaks
-    kLaminar | kContinuity | kDiffusion,  // δ-SPH Taylor–Green
-    kArtVisc | kEnergy,                   // shocks (summation density)
-    kArtVisc | kContinuity | kEnergy,     // shocks (continuity)
+    // pressure only
+    termBits<>,
+    // summation density
+    termBits<ArtificialViscosityTerm>,
+    // summation density (Taylor–Green)
+    termBits<LaminarViscosityTerm>,
+    // summation density (tension)
+    termBits<TensileCorrectionTerm, LaminarViscosityTerm>,
+    // the bench without optional terms
+    termBits<ContinuityTerm>,
+    // dam breaks, tanks, drops
+    termBits<ArtificialViscosityTerm, ContinuityTerm>,
+    // the bench's terms sweep
+    termBits<ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
+    // Poiseuille, Couette, Taylor–Green
+    termBits<LaminarViscosityTerm, ContinuityTerm>,
+    // the bench's terms sweep
+    termBits<ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
+    // δ-SPH dam breaks
+    termBits<ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    // δ-SPH Taylor–Green
+    termBits<LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    // shocks (summation density)
+    termBits<ArtificialViscosityTerm, EnergyTerm>,
+    // shocks (continuity)
+    termBits<ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
 };
-inline constexpr unsigned kGeneric = kAllTerms;  // the Terms of the generic loop
+// The generic loop's template argument, apart from every combination: all terms compiled in,
+// each on or off at run time.
+inline constexpr unsigned kGeneric = kAllTerms + 1;
 
 // Whether `terms` has a loop of its own (otherwise the generic loop runs).
 constexpr bool isCompiled(unsigned terms) {
@@ -67,17 +72,8 @@ struct LoopData {
   const NeighborRanges* ranges;
   Particles& P;         // receives f, drho and de of the owned particles
   Reactions reactions;  // the cluster traversal's sums (sorted order)
-  unsigned terms;       // the scene's terms (Term bits)
-  double h;
-  // artVisc
-  double alpha, beta, cab, eta2;
-  // tensCorr: 1/W(Δp)
-  double invWdp;
-  // laminarVisc
-  double nu;
-  // δ-SPH
-  double delta;
-  bool on(unsigned bits) const { return terms & bits; }
+  unsigned terms;       // the scene's terms (PairTermTypes bits)
+  const PairTermSource& source;
 };
 
 using LoopFunction = void (*)(const LoopData&);

@@ -9,13 +9,7 @@
 #include <utility>
 
 #include "sph/pair_loop.h"
-#include "sph/pair_terms/artificial_viscosity.h"
-#include "sph/pair_terms/continuity.h"
-#include "sph/pair_terms/density_diffusion.h"
-#include "sph/pair_terms/energy_equation.h"
-#include "sph/pair_terms/laminar_viscosity.h"
-#include "sph/pair_terms/pair_lane.h"
-#include "sph/pair_terms/tensile_correction.h"
+#include "sph/pair_terms/pair_term_list.h"
 
 namespace sph::pair_loop {
 
@@ -34,29 +28,20 @@ class PairTerms {
   static constexpr int Dim = Kernel::dimension;
   // The generic loop compiles every term in and reads which are on at run time.
   static constexpr bool generic = Terms == kGeneric;
-  static constexpr unsigned kBits = generic ? kAllTerms - 1 : Terms;
-  static constexpr bool artVisc = kBits & kArtVisc, tensCorr = kBits & kTensCorr,
-                        laminar = kBits & kLaminar, continuity = kBits & kContinuity,
-                        energy = kBits & kEnergy, diffusion = kBits & kDiffusion;
-  static constexpr bool needVelocity = artVisc || laminar || continuity || energy;
+  static constexpr unsigned kBits = generic ? kAllTerms : Terms;
+  static constexpr TermReads reads = PairTermTypes::reads(kBits);
+  static constexpr TermWrites writes = PairTermTypes::writes(kBits);
+  static constexpr bool needVelocity = reads.velocity, tensileR = reads.tensileR,
+                        soundSpeed = reads.soundSpeed, volumes = reads.volume;
+  static constexpr bool byMass = writes.densityByMass, byVolume = writes.densityByVolume,
+                        density = writes.density(), energy = writes.energy;
   static constexpr bool z = Dim == 3;
 
-  // The terms, each a small evaluator of its own (sph/pair_terms/); those that are off are
-  // AbsentTerm and add nothing.
-  template <bool On, typename Term>
-  using Maybe = std::conditional_t<On, Term, AbsentTerm>;
-  using ArtVisc = Maybe<artVisc, ArtificialViscosityTerm>;
-  using TensCorr = Maybe<tensCorr, TensileCorrectionTerm<Kernel>>;
-  using Laminar = Maybe<laminar, LaminarViscosityTerm>;
-  using Continuity = Maybe<continuity, ContinuityTerm>;
-  using Diffusion = Maybe<diffusion, DensityDiffusionTerm>;
-  using Energy = Maybe<energy, EnergyTerm>;
-
   explicit PairTerms(const LoopData& d)
-      : kernel(d.h),
-        cut2(4.0 * d.h * d.h),
-        storeDensity(d.on(kContinuity | kDiffusion)),
-        storeEnergy(d.on(kEnergy)),
+      : kernel(d.source.pair.h),
+        cut2(4.0 * d.source.pair.h * d.source.pair.h),
+        storeDensity(PairTermTypes::writes(d.terms).density()),
+        storeEnergy(PairTermTypes::writes(d.terms).energy),
         x0(d.A.view.x[0]),
         x1(d.A.view.x[1]),
         x2(z ? d.A.view.x[2] : nullptr),
@@ -66,15 +51,10 @@ class PairTerms {
         rho(d.A.view.rho),
         mass(d.A.view.mass),
         pr(d.A.view.pOverRho2),
-        R(tensCorr ? d.A.view.tensileR : nullptr),
-        c(diffusion ? d.A.view.soundSpeed : nullptr),
-        volume(diffusion ? d.A.view.volume : nullptr),
-        artViscTerm(d),
-        tensCorrTerm(d),
-        laminarTerm(d),
-        continuityTerm(d),
-        diffusionTerm(d),
-        energyTerm(d) {}
+        R(tensileR ? d.A.view.tensileR : nullptr),
+        c(soundSpeed ? d.A.view.soundSpeed : nullptr),
+        volume(volumes ? d.A.view.volume : nullptr),
+        terms_(evaluators(d, std::make_index_sequence<PairTermTypes::kCount>{})) {}
 
   // The centre particle's values, read once for all its pairs.
   struct Centre {
@@ -89,19 +69,17 @@ class PairTerms {
             needVelocity && z ? v2[a] : 0.0,
             rho[a],
             pr[a],
-            tensCorr ? R[a] : 0.0,
-            diffusion ? c[a] : 0.0,
+            tensileR ? R[a] : 0.0,
+            soundSpeed ? c[a] : 0.0,
             mass[a],
-            diffusion ? volume[a] : 0.0};
+            volumes ? volume[a] : 0.0};
   }
 
   // One pair's terms before the masses are applied, split so that both particles' shares
   // follow: s is antisymmetric (a gets m_b s, b gets −m_a s, so that f = m dv/dt of the pair
-  // sums to zero), continuity's F v_ab·x_ab is symmetric (a gets m_b times it, b m_a), δ-SPH's
-  // δ h c̄ (ρ_a − ρ_b) F is antisymmetric (a gets V_b times it, b −V_a) and the energy shares
-  // are (P/ρ² + Π/2) F v_ab·x_ab of each side. All zero unless `valid` and r < 2h. The terms
-  // that add to the momentum equation's scalar (Π, tensile R f⁴) come first, then those that
-  // add to s or to the rates.
+  // sums to zero), the density pieces are symmetric by mass or antisymmetric by volume (see
+  // PairLane) and the energy shares are each side's own. All zero unless `valid` and r < 2h.
+  // Every term's scalar (what multiplies −F x_ab) comes first, then the rates.
   [[gnu::always_inline]] PairLane pieces(const Centre& a, std::int64_t b, bool valid) const {
     PairLane l;
     l.dx0 = a.x0 - x0[b], l.dx1 = a.x1 - x1[b], l.dx2 = z ? a.x2 - x2[b] : 0.0;
@@ -118,18 +96,14 @@ class PairTerms {
       l.vr = l.dv0 * l.dx0 + l.dv1 * l.dx1 + (z ? l.dv2 * l.dx2 : 0.0);
     }
     l.rhoA = a.rho, l.rhoB = rho[b], l.prA = a.pr, l.prB = pr[b];
-    if constexpr (tensCorr) l.RA = a.R, l.RB = R[b];
-    if constexpr (diffusion) l.cA = a.c, l.cB = c[b];
+    if constexpr (tensileR) l.RA = a.R, l.RB = R[b];
+    if constexpr (soundSpeed) l.cA = a.c, l.cB = c[b];
     l.scalar = l.prA + l.prB;
-    artViscTerm.scalar(l);
-    tensCorrTerm.scalar(l);
+    std::apply([&](const auto&... term) { (term.scalar(l, kernel), ...); }, terms_);
     const double pressure = l.scalar * l.F;
     l.s0 = -pressure * l.dx0, l.s1 = -pressure * l.dx1;
     if constexpr (z) l.s2 = -pressure * l.dx2;
-    laminarTerm.rates(l);
-    continuityTerm.rates(l);
-    diffusionTerm.rates(l);
-    energyTerm.rates(l);
+    std::apply([&](const auto&... term) { (term.rates(l, kernel), ...); }, terms_);
     return l;
   }
 
@@ -140,8 +114,8 @@ class PairTerms {
     Sums out;
     out.f0 = mb * p.s0, out.f1 = mb * p.s1;
     if constexpr (z) out.f2 = mb * p.s2;
-    if constexpr (continuity) out.drho += mb * p.continuity;
-    if constexpr (diffusion) out.drho += p.diffusion * volume[b];
+    if constexpr (byMass) out.drho += mb * p.densityByMass;
+    if constexpr (byVolume) out.drho += p.densityByVolume * volume[b];
     if constexpr (energy) out.de = mb * p.energyA;
     return out;
   }
@@ -176,7 +150,6 @@ class PairTerms {
   [[gnu::always_inline]] void tile(const Centre* centres, std::int64_t iStart, unsigned reach,
                                    std::int64_t window, std::int64_t lo, std::int64_t hi,
                                    ClusterSums& acc, const Reactions& out) const {
-    constexpr bool density = continuity || diffusion;
     double r0[kTile] = {}, r1[kTile] = {}, r2[kTile] = {}, rRho[kTile] = {}, rE[kTile] = {};
     for (unsigned m = reach; m != 0; m &= m - 1) {
       const int i = std::countr_zero(m);
@@ -193,8 +166,10 @@ class PairTerms {
         s0[k] += mb * p.s0, s1[k] += mb * p.s1;
         if constexpr (z) s2[k] += mb * p.s2;
         double rhoA = 0.0, rhoB = 0.0;
-        if constexpr (continuity) rhoA += mb * p.continuity, rhoB += ca.mass * p.continuity;
-        if constexpr (diffusion) rhoA += p.diffusion * volume[b], rhoB -= p.diffusion * ca.volume;
+        if constexpr (byMass) rhoA += mb * p.densityByMass, rhoB += ca.mass * p.densityByMass;
+        if constexpr (byVolume) {
+          rhoA += p.densityByVolume * volume[b], rhoB -= p.densityByVolume * ca.volume;
+        }
         if constexpr (density) sRho[k] += rhoA;
         if constexpr (energy) sE[k] += mb * p.energyA;
         if constexpr (Newton) {
@@ -222,7 +197,6 @@ class PairTerms {
   // shifted back so that it ends there.
   void sumCluster(const ClusterPairs& pairs, const ClusterPairs::Chunk& chunk, std::uint32_t c,
                   std::int64_t entries, const Reactions& out) const {
-    constexpr bool density = continuity || diffusion;
     const std::int64_t iStart = pairs.clusterStart(c);
     const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
     Centre centres[kTile];
@@ -275,7 +249,7 @@ class PairTerms {
       const size_t i = order[a];
       if (i >= owned) continue;
       P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
-      if constexpr (continuity || diffusion) {
+      if constexpr (density) {
         if (storeDensity) P.drho[i] = s.drho[a];
       }
       if constexpr (energy) {
@@ -287,7 +261,7 @@ class PairTerms {
   // Writes the sums of owned particle i, whose arrays entry is a.
   void store(Particles& P, size_t i, std::int64_t a, const Sums& s) const {
     P.f[i] = mass[a] * Vec3(s.f0, s.f1, s.f2);
-    if constexpr (continuity || diffusion) {
+    if constexpr (density) {
       if (storeDensity) P.drho[i] = s.drho;
     }
     if constexpr (energy) {
@@ -296,16 +270,18 @@ class PairTerms {
   }
 
  private:
+  // Each term's evaluator from the scene; in the generic loop every term, on or off.
+  using Evaluators = PairTermTypes::Evaluators<kBits>;
+  template <size_t... K>
+  static Evaluators evaluators(const LoopData& d, std::index_sequence<K...>) {
+    return Evaluators{std::tuple_element_t<K, Evaluators>(d.source, (d.terms >> K) & 1u)...};
+  }
+
   Kernel kernel;
   double cut2;
   bool storeDensity, storeEnergy;  // the scene's terms give dρ/dt, de/dt
   const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume;
-  [[no_unique_address]] ArtVisc artViscTerm;
-  [[no_unique_address]] TensCorr tensCorrTerm;
-  [[no_unique_address]] Laminar laminarTerm;
-  [[no_unique_address]] Continuity continuityTerm;
-  [[no_unique_address]] Diffusion diffusionTerm;
-  [[no_unique_address]] Energy energyTerm;
+  Evaluators terms_;
 };
 
 // firstprivate(terms): a shared object is read through a pointer in the outlined parallel
@@ -340,7 +316,7 @@ void clusterLoop(const LoopData& d) {
   const std::int64_t entries = d.A.view.entries;
   constexpr bool z = PairTerms<Kernel, Terms>::z;
   using Evaluator = PairTerms<Kernel, Terms>;
-  constexpr bool density = Evaluator::continuity || Evaluator::diffusion;
+  constexpr bool density = Evaluator::density;
   constexpr bool energy = Evaluator::energy;
   const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
 #pragma omp parallel for schedule(dynamic, 1) firstprivate(terms)

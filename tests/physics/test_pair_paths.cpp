@@ -17,6 +17,11 @@ using namespace sph::pair_loop;
 namespace {
 constexpr double kH = 0.0013, kDeltaP = 0.0008, kEta2 = 1.69e-8, kNu = 1e-6, kDelta = 0.1;
 constexpr double kSentinel = 7.0;  // dρ/dt and de/dt before the loop: kept where a term is off
+constexpr unsigned kArtVisc = termBits<ArtificialViscosityTerm>,
+                   kTensCorr = termBits<TensileCorrectionTerm>,
+                   kLaminar = termBits<LaminarViscosityTerm>,
+                   kContinuity = termBits<ContinuityTerm>, kEnergy = termBits<EnergyTerm>,
+                   kDiffusion = termBits<DensityDiffusionTerm>;
 
 // The scene's settings for a combination of Term bits.
 void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsConfig& config) {
@@ -79,8 +84,8 @@ Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimen
 // The combinations to check: every compiled one and some that take the generic loop.
 std::vector<unsigned> combinations() {
   std::vector<unsigned> all(std::begin(kCompiledTerms), std::end(kCompiledTerms));
-  for (unsigned terms : {kAllTerms - 1, kAllTerms - 1 - kEnergy, kArtVisc | kTensCorr,
-                         kLaminar | kEnergy | kDiffusion}) {
+  for (unsigned terms :
+       {kAllTerms, kAllTerms - kEnergy, kArtVisc | kTensCorr, kLaminar | kEnergy | kDiffusion}) {
     REQUIRE(!isCompiled(terms));
     all.push_back(terms);
   }

@@ -1,18 +1,22 @@
 #pragma once
-#include "sph/pair_loop.h"
-#include "sph/pair_terms/pair_lane.h"
+#include "sph/pair_terms/pair_term.h"
 
 namespace sph::pair_loop {
 
 // δ-SPH (Molteni & Colagrossi 2009): 2 δ h c̄_ab (ρ_a − ρ_b) F = δ h (c_a + c_b)(ρ_a − ρ_b) F,
 // the antisymmetric piece of dρ/dt (a gets V_b times it, b −V_a).
-struct DensityDiffusionTerm {
-  double deltaH;  // 0 when off (generic loop only)
-  template <typename Data>
-  explicit DensityDiffusionTerm(const Data& d) : deltaH(d.on(kDiffusion) ? d.delta * d.h : 0.0) {}
-  void scalar(PairLane&) const {}
-  [[gnu::always_inline]] void rates(PairLane& l) const {
-    l.diffusion = deltaH * (l.cA + l.cB) * (l.rhoA - l.rhoB) * l.F;
+struct DensityDiffusionTerm : PairTermBase {
+  static constexpr const char* kName = "density diffusion";
+  static constexpr TermReads kReads{.soundSpeed = true, .volume = true};
+  static constexpr TermWrites kWrites{.densityByVolume = true};
+  static bool active(const PairTermSource& s) { return s.config.diffusionDelta.has_value(); }
+
+  double deltaH;  // 0 when off
+  DensityDiffusionTerm(const PairTermSource& s, bool on)
+      : deltaH(on ? *s.config.diffusionDelta * s.pair.h : 0.0) {}
+  template <typename Kernel>
+  [[gnu::always_inline]] void rates(PairLane& l, const Kernel&) const {
+    l.densityByVolume = deltaH * (l.cA + l.cB) * (l.rhoA - l.rhoB) * l.F;
   }
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "sph/pair_terms/pair_lane.h"
+#include "sph/pair_terms/pair_term.h"
 
 namespace sph::pair_loop {
 
@@ -9,11 +9,15 @@ namespace sph::pair_loop {
 // The average (P_a/ρ_a² + P_b/ρ_b²)/2 conserves the same total energy but lets a cold particle
 // beside a hot one lose energy to its neighbour's pressure and go negative
 // (share/validation/strong_shock: p < 0 within 7 steps). Stored only when on.
-struct EnergyTerm {
-  template <typename Data>
-  explicit EnergyTerm(const Data&) {}
-  void scalar(PairLane&) const {}
-  [[gnu::always_inline]] void rates(PairLane& l) const {
+struct EnergyTerm : PairTermBase {
+  static constexpr const char* kName = "energy";
+  static constexpr TermReads kReads{.velocity = true};
+  static constexpr TermWrites kWrites{.energy = true};
+  static bool active(const PairTermSource& s) { return s.config.energy; }
+
+  EnergyTerm(const PairTermSource&, bool) {}
+  template <typename Kernel>
+  [[gnu::always_inline]] void rates(PairLane& l, const Kernel&) const {
     const double work = l.F * l.vr;
     l.energyA = (l.prA + 0.5 * l.Pi) * work, l.energyB = (l.prB + 0.5 * l.Pi) * work;
   }
