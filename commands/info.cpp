@@ -14,16 +14,7 @@ std::string pairText(const System& s) {
   const PairSphParams& p = *s.pair;
   std::string out = fmt::format("pair style: sph, kernel {}, h = {} m (support {} m)\n",
                                 kernelName(p.kernel), p.h, 2 * p.h);
-  if (p.artVisc) {
-    out += fmt::format("  artVisc: alpha = {}, beta = {}, c_ab = {} m/s, eta^2 = {} m^2\n",
-                       p.artVisc->alpha, p.artVisc->beta, p.artVisc->soundSpeed, p.artVisc->eta2);
-  }
-  if (p.tensCorr) {
-    out += fmt::format("  tensCorr: epsilon = {}, delta_p = {}\n", p.tensCorr->epsilon,
-                       p.tensCorr->deltaP ? fmt::format("{} m", *p.tensCorr->deltaP)
-                                          : std::string("lattice spacing"));
-  }
-  if (p.laminarVisc) out += fmt::format("  laminarVisc: nu = {} m^2/s\n", p.laminarVisc->nu);
+  for (const std::string& line : p.explainTerms()) out += "  " + line + "\n";
   // The loop a run would take, with the terms the fixes switch on as a run gathers them.
   PhysicsConfig config;
   for (const auto& fix : s.fixes) fix->contribute(config);

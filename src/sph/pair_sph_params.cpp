@@ -8,8 +8,23 @@ const char* kernelName(KernelKind kernel) {
   return kernel == KernelKind::Wendland ? "wendland" : "cubicspline";
 }
 
+namespace {
+// f(term) for each optional term the pair style has: the one list of them.
+template <typename F>
+void forEachTerm(const PairSphParams& p, F&& f) {
+  if (p.artVisc) f(*p.artVisc);
+  if (p.tensCorr) f(*p.tensCorr);
+  if (p.laminarVisc) f(*p.laminarVisc);
+}
+}  // namespace
+
 std::string ArtificialViscosity::describe() const {
   return fmt::format("artVisc {} {} {} {}", alpha, beta, soundSpeed, eta2);
+}
+
+std::string ArtificialViscosity::explain() const {
+  return fmt::format("artVisc: alpha = {}, beta = {}, c_ab = {} m/s, eta^2 = {} m^2", alpha, beta,
+                     soundSpeed, eta2);
 }
 
 std::string TensileCorrection::describe() const {
@@ -17,16 +32,29 @@ std::string TensileCorrection::describe() const {
                 : fmt::format("tensCorr {}", epsilon);
 }
 
+std::string TensileCorrection::explain() const {
+  return fmt::format("tensCorr: epsilon = {}, delta_p = {}", epsilon,
+                     deltaP ? fmt::format("{} m", *deltaP) : std::string("lattice spacing"));
+}
+
 std::string LaminarViscosity::describe() const {
   return fmt::format("laminarVisc {}", nu);
 }
 
+std::string LaminarViscosity::explain() const {
+  return fmt::format("laminarVisc: nu = {} m^2/s", nu);
+}
+
 std::string PairSphParams::describe() const {
   std::string out = fmt::format("{} {}", kernelName(kernel), h);
-  if (artVisc) out += " " + artVisc->describe();
-  if (tensCorr) out += " " + tensCorr->describe();
-  if (laminarVisc) out += " " + laminarVisc->describe();
+  forEachTerm(*this, [&](const auto& term) { out += " " + term.describe(); });
   return out;
+}
+
+std::vector<std::string> PairSphParams::explainTerms() const {
+  std::vector<std::string> lines;
+  forEachTerm(*this, [&](const auto& term) { lines.push_back(term.explain()); });
+  return lines;
 }
 
 }  // namespace sph

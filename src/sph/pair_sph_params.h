@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -16,6 +17,7 @@ struct ArtificialViscosity {
   double soundSpeed = 0.0;  // c_ab
   double eta2 = 0.0;
   std::string describe() const;  // the pair_style words, every number exact
+  std::string explain() const;   // named values with units, for info
 };
 
 // Monaghan (2000) tensile correction R f^n with f = W(r)/W(Δp), n = 4.
@@ -23,12 +25,14 @@ struct TensileCorrection {
   double epsilon = 0.0;
   std::optional<double> deltaP;  // default: the lattice's nearest spacing
   std::string describe() const;
+  std::string explain() const;
 };
 
 // Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity nu (m²/s).
 struct LaminarViscosity {
   double nu = 0.0;
   std::string describe() const;
+  std::string explain() const;
 };
 
 // Everything `pair_style sph` says, validated.
@@ -41,6 +45,8 @@ struct PairSphParams {
   // The kernel, h and each term's words: what info, the state description and the run-state
   // digest record, so that a new term is described in one place.
   std::string describe() const;
+  // One line per optional term, its values named and with units (info).
+  std::vector<std::string> explainTerms() const;
 };
 
 }  // namespace sph

@@ -355,6 +355,20 @@ TEST_CASE("cli: numbers are parsed strictly", "[cli]") {
           "pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)\n"
           "  pair loop: wendland 3D over cluster pairs, compiled for pressure only\n");
   }
+  SECTION("every optional term is listed with its values") {
+    RUN_SPH(r, Args{},
+            "pair_style sph wendland 1e-3 artVisc 0.1 0 20 1e-8 tensCorr 0.2 laminarVisc 1e-6\n"
+            "info pairs\n",
+            dir.path());
+    CHECK(r.status == 0);
+    CHECK(r.out ==
+          "pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)\n"
+          "  artVisc: alpha = 0.1, beta = 0, c_ab = 20 m/s, eta^2 = 1e-08 m^2\n"
+          "  tensCorr: epsilon = 0.2, delta_p = lattice spacing\n"
+          "  laminarVisc: nu = 1e-06 m^2/s\n"
+          "  pair loop: wendland 3D over cluster pairs, generic loop (not compiled) for artVisc + "
+          "tensCorr + laminarVisc\n");
+  }
   for (const std::string word : {"1e-3x", "nan", "inf", "1e400", "-inf", "0x10", "1,5"}) {
     DYNAMIC_SECTION("H = " << word) {
       const std::string line = "pair_style sph wendland " + word;
