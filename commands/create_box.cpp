@@ -37,8 +37,10 @@ void run(Session& session, const Args& args) {
                          args[2], p.lo.x(), p.lo.y(), p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z()));
     }
   }
-  if (s.dimension == 2 && !(p.lo.z() < 0.0 && p.hi.z() > 0.0)) {
-    args.failWith(2, fmt::format("expected z bounds around 0 in 2D (ZLO < 0 < ZHI), got {} {}",
+  // The particles of a 2D scene lie in the plane z = 0, which the box [ZLO, ZHI) must hold.
+  if (s.dimension == 2 && !(p.lo.z() <= 0.0 && p.hi.z() > 0.0)) {
+    args.failWith(2, fmt::format("expected z bounds that hold z = 0 in 2D (ZLO <= 0 < ZHI), got "
+                                 "{} {}",
                                  p.lo.z(), p.hi.z()));
   }
   s.box.lo = p.lo;
@@ -60,8 +62,9 @@ Entry createBoxEntry() {
           "create_box NTYPES REGION",
           R"help(Creates the simulation box: the block REGION (finite, side in), with NTYPES
 particle types (1 to 1000). The boundary command decides what each face does. In 2D the
-block's z bounds must straddle 0 (e.g. -0.5 0.5 in lattice units). Only one box: clear
-removes it. Per-type masses start unset (mass or set ... mass).
+block's z bounds must hold z = 0 (ZLO <= 0 < ZHI, e.g. -0.5 0.5 in lattice units, or 0 0.1
+as LAMMPS allows). Only one box: clear removes it. Per-type masses start unset (mass or
+set ... mass).
 
 Example:
   region box block 0 40 0 20 -0.5 0.5

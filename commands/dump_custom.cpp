@@ -60,7 +60,8 @@ Arguments:
           without: every snapshot appended to FILE (emptied by the first one). Missing
           folders are created.
   FIELDS  at least one column: id type x y z vx vy vz fx fy fz rho p e mass, also drho,
-          soundSpeed or c (sound speed), and c_ID of a per-particle compute.
+          soundSpeed or c (sound speed), density (LIGGGHTS's name for rho), and c_ID of a
+          per-particle compute.
 
 Examples:
   dump text all custom 1000 out/dump.*.txt id type x y vx vy rho p

@@ -49,8 +49,9 @@ void run(Session& session, const Args& args) {
   box.lo = data.lo;
   box.hi = data.hi;
   box.defined = true;
-  if (s.dimension == 2 && !(box.lo.z() < 0.0 && box.hi.z() > 0.0)) {
-    args.failWith(1, fmt::format("{}: expected z bounds around 0 in 2D (zlo < 0 < zhi), got {} {}",
+  if (s.dimension == 2 && !(box.lo.z() <= 0.0 && box.hi.z() > 0.0)) {
+    args.failWith(1, fmt::format("{}: expected z bounds that hold z = 0 in 2D (zlo <= 0 < zhi), "
+                                 "got {} {}",
                                  args[1], box.lo.z(), box.hi.z()));
   }
   Particles& P = data.particles;

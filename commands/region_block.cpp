@@ -12,19 +12,23 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  const std::array<double, 6> value = blockBounds(args, 3);
-  for (size_t d = 0; d < 3; ++d) {
-    if (value[2 * d] > value[2 * d + 1]) {
-      args.fail(4 + 2 * d, fmt::format("{}HI >= {}LO", "XYZ"[d], "XYZ"[d]));
+  const BlockBounds bounds = blockBounds(args, 3);
+  const auto ordered = [&](const std::array<double, 6>& value, bool skipEdges) {
+    for (size_t d = 0; d < 3; ++d) {
+      if (skipEdges && (bounds.edge[2 * d] || bounds.edge[2 * d + 1])) continue;
+      if (value[2 * d] > value[2 * d + 1]) {
+        args.fail(4 + 2 * d, fmt::format("{}HI >= {}LO", "XYZ"[d], "XYZ"[d]));
+      }
     }
-  }
+  };
+  // Numbers first, as given (the units' scale keeps their order), then with EDGE resolved.
+  ordered(bounds.value, true);
   const RegionOptions o = regionOptions(args, 9);
   const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
+  const std::array<double, 6> value = bounds.inMetres(session, args, scale);
+  ordered(value, false);
   BlockParams p;
-  for (int d = 0; d < 3; ++d) {
-    p.lo[d] = value[2 * d] * scale[d];
-    p.hi[d] = value[2 * d + 1] * scale[d];
-  }
+  for (int d = 0; d < 3; ++d) p.lo[d] = value[2 * d], p.hi[d] = value[2 * d + 1];
   p.sideIn = o.sideIn;
   p.planar = session.system().dimension == 2;
   session.system().regions[args[1]] = std::make_shared<BlockRegion>(p);
@@ -38,14 +42,17 @@ Entry regionBlockEntry() {
           "region ID block XLO XHI YLO YHI ZLO ZHI [units box|lattice] [side in|out]",
           R"help(The block XLO <= x <= XHI, YLO <= y <= YHI, ZLO <= z <= ZHI (faces included).
 Each bound may be INF (or -INF): unbounded on that side; as in LAMMPS, INF in a lower
-bound means -infinity and in an upper bound +infinity, whatever its sign. In lattice
-units (the default) each value is multiplied by the lattice's unit cell along its axis.
-In 2D give z bounds around 0 (e.g. -0.5 0.5);
+bound means -infinity and in an upper bound +infinity, whatever its sign. EDGE is the box's
+face on that side (in metres whatever the units, as in LAMMPS; the box must exist). In
+lattice units (the default) each number is multiplied by the lattice's unit cell along its
+axis.
+In 2D give z bounds that hold z = 0 (e.g. -0.5 0.5, or 0 0.1 as LAMMPS allows);
 the z faces are then not surfaces for fix wall/region/sph. create_box needs a block.
 
 Examples:
   region box block 0 40 0 20 -0.5 0.5
-  region left block -INF 0.002 INF INF INF INF units box)help",
+  region left block -INF 0.002 INF INF INF INF units box
+  region right block 50 EDGE EDGE EDGE EDGE EDGE)help",
           run};
 }
 

@@ -13,15 +13,24 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  const std::array<double, 6> value = blockBounds(args, 3);
-  for (size_t d = 0; d < 3; ++d) {
-    if (!(value[2 * d] < value[2 * d + 1])) {
-      args.fail(4 + 2 * d, fmt::format("{}HI > {}LO", "XYZ"[d], "XYZ"[d]));
+  const BlockBounds bounds = blockBounds(args, 3);
+  const auto ordered = [&](const std::array<double, 6>& value, bool skipEdges) {
+    for (size_t d = 0; d < 3; ++d) {
+      if (skipEdges && (bounds.edge[2 * d] || bounds.edge[2 * d + 1])) continue;
+      if (!(value[2 * d] < value[2 * d + 1])) {
+        args.fail(4 + 2 * d, fmt::format("{}HI > {}LO", "XYZ"[d], "XYZ"[d]));
+      }
     }
-  }
+  };
+  // Numbers first, as given (the units' scale keeps their order), then with EDGE resolved.
+  ordered(bounds.value, true);
   const double xy = args.real(9, "XY, the tilt factor (a number)");
   const double xz = args.real(10, "XZ, the tilt factor (a number)");
   const double yz = args.real(11, "YZ, the tilt factor (a number)");
+  const RegionOptions o = regionOptions(args, 12);
+  const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
+  const std::array<double, 6> value = bounds.inMetres(session, args, scale);
+  ordered(value, false);
   const bool finiteY = std::isfinite(value[2]) && std::isfinite(value[3]);
   const bool finiteZ = std::isfinite(value[4]) && std::isfinite(value[5]);
   if (xy != 0.0 && !finiteY) args.failWith(9, "a non-zero XY tilt needs finite YLO and YHI");
@@ -30,13 +39,8 @@ void run(Session& session, const Args& args) {
   const bool planar = session.system().dimension == 2;
   if (planar && xz != 0.0) args.fail(10, "XZ = 0 in 2D");
   if (planar && yz != 0.0) args.fail(11, "YZ = 0 in 2D");
-  const RegionOptions o = regionOptions(args, 12);
-  const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
   PrismParams p;
-  for (int d = 0; d < 3; ++d) {
-    p.lo[d] = value[2 * d] * scale[d];
-    p.hi[d] = value[2 * d + 1] * scale[d];
-  }
+  for (int d = 0; d < 3; ++d) p.lo[d] = value[2 * d], p.hi[d] = value[2 * d + 1];
   p.xy = xy * scale.x(), p.xz = xz * scale.x(), p.yz = yz * scale.y();
   p.sideIn = o.sideIn;
   p.planar = planar;

@@ -149,14 +149,45 @@ inline double bound(const Args& args, size_t i, bool lower, std::string_view wha
   return args.real(i, what);
 }
 
-// XLO XHI YLO YHI ZLO ZHI from word `first` on (block and prism), each a number or INF.
-inline std::array<double, 6> blockBounds(const Args& args, size_t first) {
-  static const char* const what[] = {"XLO, a number or INF", "XHI, a number or INF",
-                                     "YLO, a number or INF", "YHI, a number or INF",
-                                     "ZLO, a number or INF", "ZHI, a number or INF"};
+// XLO XHI YLO YHI ZLO ZHI as given (block and prism): each a number, INF, or EDGE, the box's
+// face there (as in LAMMPS; it needs the box).
+struct BlockBounds {
   std::array<double, 6> value{};
-  for (size_t k = 0; k < 6; ++k) value[k] = bound(args, first + k, k % 2 == 0, what[k]);
-  return value;
+  std::array<bool, 6> edge{};
+  size_t first = 0;  // the word of XLO
+
+  // In metres: the numbers times `scale` (the region's units), EDGE the box's face in metres
+  // whatever the units, as in LAMMPS.
+  std::array<double, 6> inMetres(const Session& session, const Args& args,
+                                 const Vec3& scale) const {
+    const Box& box = session.system().box;
+    std::array<double, 6> metres{};
+    for (size_t k = 0; k < 6; ++k) {
+      const int d = static_cast<int>(k / 2);
+      if (!edge[k]) {
+        metres[k] = value[k] * scale[d];
+        continue;
+      }
+      if (!box.defined) {
+        args.failWith(first + k, "EDGE is the box's face: it needs the box (create_box first)");
+      }
+      metres[k] = k % 2 == 0 ? box.lo[d] : box.hi[d];
+    }
+    return metres;
+  }
+};
+
+inline BlockBounds blockBounds(const Args& args, size_t first) {
+  static const char* const what[] = {"XLO, a number, INF or EDGE", "XHI, a number, INF or EDGE",
+                                     "YLO, a number, INF or EDGE", "YHI, a number, INF or EDGE",
+                                     "ZLO, a number, INF or EDGE", "ZHI, a number, INF or EDGE"};
+  BlockBounds b;
+  b.first = first;
+  for (size_t k = 0; k < 6; ++k) {
+    b.edge[k] = args.word(first + k, what[k]) == "EDGE";
+    if (!b.edge[k]) b.value[k] = bound(args, first + k, k % 2 == 0, what[k]);
+  }
+  return b;
 }
 
 // A value given per particle: a number, or v_NAME of a variable (an atom-style one is

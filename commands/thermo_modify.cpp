@@ -54,12 +54,16 @@ size_t parseFormat(const Args& args, size_t i, ThermoSettings& t) {
 }
 
 void run(Session& session, const Args& args) {
-  args.expectCount(1, 1, -1, "format ..., line one|yaml or lost error|ignore");
+  args.expectCount(1, 1, -1, "format ..., line one|yaml, lost error|ignore or norm yes|no");
   ThermoSettings t = session.system().thermo;  // changed only when every word is valid
   for (size_t i = 1; i < args.size();) {
-    const size_t keyword = args.choice(i, {"format", "line", "lost"}, "format, line or lost");
+    const size_t keyword =
+        args.choice(i, {"format", "line", "lost", "norm"}, "format, line, lost or norm");
     if (keyword == 0) {
       i = parseFormat(args, i, t);
+    } else if (keyword == 3) {
+      t.normalize = args.choice(i + 1, {"no", "yes"}, "yes or no after norm") == 1;
+      i += 2;
     } else if (keyword == 1) {
       t.yaml = args.choice(i + 1, {"one", "yaml"}, "one or yaml after line") == 1;
       i += 2;
@@ -75,9 +79,9 @@ void run(Session& session, const Args& args) {
 Entry thermoModifyEntry() {
   return {EntryKind::Command,
           "thermo_modify",
-          "change thermo formats, line style, lost particles",
+          "change thermo formats, line style, lost particles, normalisation",
           "thermo_modify format int|float|COLUMN F | format none | line one|yaml | "
-          "lost error|ignore ...",
+          "lost error|ignore | norm yes|no ...",
           R"help(Changes how thermo lines are printed; several keywords may follow each other.
 A later thermo_style resets all of them.
 
@@ -96,10 +100,14 @@ Keywords:
                     full precision unless a format is set
   lost error        a particle leaving through a fixed boundary stops the run (default)
   lost ignore       such particles are dropped and counted
+  norm yes          the extensive columns (ke, pe, etotal, and c_ID of a compute reduce
+                    sum) divided by the number of particles, as LAMMPS's norm yes
+  norm no           as they are (the default, as in LAMMPS's units si)
 
 Examples:
   thermo_modify format float %12.6g format step %8d
-  thermo_modify line yaml lost ignore)help",
+  thermo_modify line yaml lost ignore
+  thermo_modify norm no)help",
           run};
 }
 

@@ -67,7 +67,7 @@ Entry thermoStyleEntry() {
           "choose the thermo columns",
           "thermo_style one | custom KEYWORDS...",
           R"help(Chooses the columns of the thermo output. As in LAMMPS, it resets everything
-thermo_modify set (formats, line style, lost).
+thermo_modify set (formats, line style, lost, norm) and compute_modify thermo_temp.
 
 Styles:
   one               step time dt atoms ke rhomin rhomax pmax (the default)
@@ -81,6 +81,12 @@ Styles:
     neigh   candidate pairs the pair loop visits (its tiles' lanes, or the index list's)
     cpu     seconds since the run began
     tps     steps per second of wall time
+    temp    the kinetic temperature 2 KE / (dof k_B) in K, dof = dimension x particles - the
+            dimension, as LAMMPS's (compute_modify thermo_temp extra/dof changes the latter)
+    pe      potential energy (J): 0, since SPH forces have no potential, as in LAMMPS's SPH
+            styles
+    etotal  ke + pe (J)
+    vol     the box's volume (m^3), its area in 2D (m^2)
     v_NAME  an equal-style variable, evaluated when printed (an undefined variable is an
             error then)
     c_ID    a compute that gives one number (compute ID G reduce ...); it must exist now

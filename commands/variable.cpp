@@ -31,13 +31,22 @@ void run(Session& session, const Args& args) {
   args.expectCount(1, 2, -1, "NAME STYLE [VALUES...]");
   const std::string& name = args[1];
   if (!isVariableName(name)) args.fail(1, "a variable name of letters, digits and _");
-  const size_t style = args.choice(2, {"index", "loop", "equal", "string", "atom", "delete"},
-                                   "a variable style (index, loop, equal, string, atom or delete)");
+  size_t style =
+      args.choice(2, {"index", "loop", "equal", "string", "atom", "delete", "universe", "uloop"},
+                  "a variable style (index, loop, equal, string, atom, delete, "
+                  "universe or uloop)");
+  // With one partition (sph runs one), LAMMPS's universe is index and uloop is loop N.
+  const bool universe = style >= 6;
+  if (style == 7) {
+    args.expectCount(3, 1, 2, "N [pad] after uloop");
+    if (args.size() == 5 && args[4] != "pad") args.fail(4, "pad or nothing after uloop N");
+  }
+  if (universe) style -= 6;
   Variable v;
   v.definition = joinFrom(args, 2);
   switch (style) {
     case 0:  // index V1 V2 ...
-      args.expectCount(3, 1, -1, "at least one value after index");
+      args.expectCount(3, 1, -1, fmt::format("at least one value after {}", args[2]));
       v.style = VariableStyle::Index;
       v.values.assign(args.words().begin() + 3, args.words().end());
       break;
@@ -83,7 +92,7 @@ Entry variableEntry() {
           "variable",
           "define or delete a variable",
           "variable NAME index V1 V2 ... | loop N [pad] | loop N1 N2 [pad] | equal EXPR | "
-          "string TEXT | atom EXPR | delete",
+          "string TEXT | atom EXPR | delete | universe V1 V2 ... | uloop N [pad]",
           R"help(Defines the variable NAME (letters, digits and _), used as ${NAME}, $N (one-letter
 names), v_NAME in expressions, or $(EXPR) for an expression evaluated on the spot.
 
@@ -96,6 +105,9 @@ Styles:
   atom EXPR          a formula evaluated for every particle, with the particle fields
                      x y z vx vy vz rho p e mass id type; used as v_NAME by set and velocity
   delete             removes the variable (no error if it does not exist)
+  universe V1 V2 ... LAMMPS's values shared among partitions (-partition); sph runs one
+                     partition, for which LAMMPS's universe is index: so is sph's
+  uloop N [pad]      likewise loop N [pad]
 
 As in LAMMPS, defining an index or loop variable that already exists does nothing, so a
 -var NAME ... on the command line takes precedence over the script; equal, string and atom

@@ -45,7 +45,8 @@ void describeSystem(const System& s, std::string& out) {
                      fmt::join(t.columns, " "), t.yaml, t.formatInt, t.formatFloat, t.lostIgnore);
   for (const auto& [column, format] : t.formatColumn)
     out += fmt::format(" {}='{}'", column, format);
-  out += "\n";
+  out += fmt::format(" norm {} extra/dof {}\n", t.normalize,
+                     t.extraDof ? fmt::format("{}", *t.extraDof) : std::string("default"));
   const NeighborSettings& n = s.neighbor;
   out += fmt::format("neighbor {} every {} delay {} check {}\n", n.skin.value_or(-1), n.every,
                      n.delay, n.check);

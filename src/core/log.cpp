@@ -93,6 +93,10 @@ void Log::toLogFile(std::string_view text) {
   if (logFile_ && !muted_) writeLine(logFile_, text);
 }
 
+void Log::note(std::string_view text) {
+  message(std::string("NOTE: ") + std::string(text));
+}
+
 void Log::warning(std::string_view text) {
   if (muted_) return;
   clearProgress();

@@ -31,6 +31,7 @@ class Log {
   void message(std::string_view text);    // screen + log, newline added
   void toScreen(std::string_view text);   // screen only, newline added
   void toLogFile(std::string_view text);  // log only, newline added
+  void note(std::string_view text);       // "NOTE: text", screen + log
   void warning(std::string_view text);    // "WARNING: text"
   void error(std::string_view text);      // text as given (already starts with "ERROR:")
   void flush();

@@ -22,6 +22,9 @@ class Compute {
   virtual std::string style() const = 0;
   virtual std::string describe() const = 0;
   virtual bool perParticle() const = 0;
+  // Whether the global value grows with the particles (a sum): thermo_modify norm yes then
+  // prints it per particle.
+  virtual bool extensive() const { return false; }
   // Global value (perParticle() == false).
   virtual double scalar(const System& system) const = 0;
   // One value per owned particle (perParticle() == true); 0 outside the group.

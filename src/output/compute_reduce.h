@@ -25,6 +25,7 @@ class ComputeReduce : public Compute {
   std::string style() const override { return "reduce"; }
   std::string describe() const override;
   bool perParticle() const override { return false; }
+  bool extensive() const override { return params_.mode == ReduceMode::Sum; }
   // Throws RunError when INPUT's compute no longer exists.
   double scalar(const System& system) const override;
   // Not per-particle: throws RunError.

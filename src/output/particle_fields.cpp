@@ -68,6 +68,7 @@ const std::vector<ParticleFieldInfo> kFields = {
     scalarField<&P::drho>("drho", true),
     scalarField<&P::soundSpeed>("soundSpeed", true),
     scalarField<&P::soundSpeed>("c", false),
+    scalarField<&P::rho>("density", false),  // LIGGGHTS's name for rho
 };
 }  // namespace
 

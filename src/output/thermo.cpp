@@ -16,9 +16,18 @@
 namespace sph {
 
 namespace {
-const std::vector<std::string_view> kKeywords = {"step",   "time",   "dt",   "atoms", "ke",
-                                                 "rhomin", "rhomax", "pmin", "pmax",  "vmax",
-                                                 "neigh",  "cpu",    "tps"};
+const std::vector<std::string_view> kKeywords = {
+    "step", "time",  "dt",  "atoms", "ke",   "rhomin", "rhomax", "pmin", "pmax",
+    "vmax", "neigh", "cpu", "tps",   "temp", "pe",     "etotal", "vol"};
+
+// Boltzmann's constant in SI units (J/K), exact since 2019, as LAMMPS's units si.
+constexpr double kBoltzmann = 1.380649e-23;
+
+double kineticEnergy(const Particles& P) {
+  double ke = 0.0;
+  for (size_t i = 0; i < P.owned(); ++i) ke += 0.5 * P.mass[i] * P.v[i].squaredNorm();
+  return world().sum(ke);
+}
 
 // Minimum and maximum of a per-particle quantity over the owned particles of all ranks (0, 0
 // if none).
@@ -131,10 +140,25 @@ std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
   if (name == "dt") return system.dt;
   if (name == "atoms")
     return static_cast<double>(world().sum(static_cast<std::int64_t>(P.owned())));
-  if (name == "ke") {
-    double ke = 0.0;
-    for (size_t i = 0; i < P.owned(); ++i) ke += 0.5 * P.mass[i] * P.v[i].squaredNorm();
-    return world().sum(ke);
+  if (name == "ke") return kineticEnergy(P);
+  // SPH forces come from pressure and viscosity, not from a potential: LAMMPS's SPH pair
+  // styles tally no potential energy, and its fixes add theirs only with fix_modify energy
+  // yes, which sph does not have. So pe is 0 and etotal is ke, as there.
+  if (name == "pe") return 0.0;
+  if (name == "etotal") return kineticEnergy(P);
+  if (name == "temp") {
+    // LAMMPS's compute temp: T = 2 KE / (dof k_B), dof = dimension N - extra (default the
+    // dimension, for the momentum of the whole).
+    const double n = static_cast<double>(world().sum(static_cast<std::int64_t>(P.owned())));
+    const double extra = system.thermo.extraDof.value_or(system.dimension);
+    const double dof = system.dimension * n - extra;
+    return dof > 0.0 ? 2.0 * kineticEnergy(P) / (dof * kBoltzmann) : 0.0;
+  }
+  if (name == "vol") {
+    // The box's volume, its area in 2D (as LAMMPS's vol).
+    if (!system.box.defined) return 0.0;
+    const Vec3 size = system.box.hi - system.box.lo;
+    return system.dimension == 2 ? size.x() * size.y() : size.x() * size.y() * size.z();
   }
   if (name == "rhomin") return range(P, [&](size_t i) { return P.rho[i]; }).first;
   if (name == "rhomax") return range(P, [&](size_t i) { return P.rho[i]; }).second;
@@ -176,6 +200,22 @@ size_t ThermoOutput::widthOf(const std::string& column) const {
 }
 
 double ThermoOutput::value(const std::string& column) const {
+  const double v = rawValue(column);
+  if (!settings_.normalize || !extensive(column)) return v;
+  const auto n = world().sum(static_cast<std::int64_t>(system_.particles.owned()));
+  return n > 0 ? v / static_cast<double>(n) : v;
+}
+
+bool ThermoOutput::extensive(const std::string& column) const {
+  if (column == "ke" || column == "pe" || column == "etotal") return true;
+  if (column.rfind("c_", 0) == 0) {
+    const Compute* compute = system_.findCompute(column.substr(2));
+    return compute && compute->extensive();
+  }
+  return false;
+}
+
+double ThermoOutput::rawValue(const std::string& column) const {
   if (auto v = thermoKeyword(system_, stats_, column)) return *v;
   if (column.rfind("v_", 0) == 0) {
     try {

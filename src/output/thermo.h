@@ -58,7 +58,9 @@ class ThermoOutput {
   std::string footer() const;
 
  private:
-  double value(const std::string& column) const;
+  double value(const std::string& column) const;  // normalised where thermo_modify norm says
+  double rawValue(const std::string& column) const;
+  bool extensive(const std::string& column) const;
   bool isInteger(const std::string& column) const;
   // The format for a column (thermo_modify format COLUMN, then int/float, then default).
   std::string formatOf(const std::string& column) const;

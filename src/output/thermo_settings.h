@@ -1,5 +1,6 @@
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,11 @@ struct ThermoSettings {
   std::string formatInt, formatFloat;               // thermo_modify format int|float F
   std::map<std::string, std::string> formatColumn;  // thermo_modify format COLUMN F
   bool lostIgnore = false;                          // thermo_modify lost ignore
+  // thermo_modify norm yes: the extensive columns (ke pe etotal, c_ID of a sum) per particle.
+  bool normalize = false;
+  // compute_modify thermo_temp extra/dof N: the degrees of freedom temp takes off (default:
+  // the dimension).
+  std::optional<double> extraDof;
 };
 
 // Run-time figures thermo can print: cpu (s since the run began), tps (steps/s), neigh

@@ -49,8 +49,14 @@ TEST_CASE("bad lines give one exact ERROR line each", "[errors]") {
       {"variable a-b equal 2",
        "ERROR: variable: expected a variable name of letters, digits and _, got 'a-b'"},
       {"variable a equals 2",
-       "ERROR: variable: expected a variable style (index, loop, equal, string, atom or delete), "
-       "got 'equals'"},
+       "ERROR: variable: expected a variable style (index, loop, equal, string, atom, delete, "
+       "universe or uloop), got 'equals'"},
+      {"variable a universe",
+       "ERROR: variable: expected at least one value after universe, got 0 "
+       "arguments"},
+      {"variable a uloop 3 4", "ERROR: variable: expected pad or nothing after uloop N, got '4'"},
+      {"variable a uloop 1 2 pad",
+       "ERROR: variable: expected N [pad] after uloop, got 3 arguments (unexpected 'pad')"},
       {"variable a loop 0",
        "ERROR: variable: expected N, a positive number of loop values, got '0'"},
       {"variable a loop 5 2", "ERROR: variable: expected N2 >= N1 = 5, got '2'"},

@@ -15,9 +15,9 @@ struct BadLine {
 
 const char* kVtuFields =
     "a field (id type mass x y z position vx vy vz velocity fx fy fz force rho p e drho "
-    "soundSpeed c) or c_ID";
+    "soundSpeed c density) or c_ID";
 const char* kScalarFields =
-    "a field (id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c) or c_ID";
+    "a field (id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density) or c_ID";
 }  // namespace
 
 TEST_CASE("output commands give one exact ERROR line each", "[output]") {
@@ -39,9 +39,9 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
        "thermo_style: expected nothing after one, got 1 argument (unexpected 'step')"},
       {"", "thermo_style custom",
        "thermo_style: expected at least one keyword after custom, got 0 arguments"},
-      {"", "thermo_style custom step temp",
+      {"", "thermo_style custom step press",
        "thermo_style: expected a thermo keyword (step time dt atoms ke rhomin rhomax pmin pmax "
-       "vmax neigh cpu tps), v_NAME or c_ID, got 'temp'"},
+       "vmax neigh cpu tps temp pe etotal vol), v_NAME or c_ID, got 'press'"},
       {"", "thermo_style custom v_a-b",
        "thermo_style: expected v_NAME with a variable name of letters, digits and _, got 'v_a-b'"},
       {"", "thermo_style custom step v_",
@@ -53,8 +53,25 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
        "(compute ID GROUP reduce max c_prho)"},
       // thermo_modify
       {"", "thermo_modify",
-       "thermo_modify: expected format ..., line one|yaml or lost error|ignore, got 0 arguments"},
-      {"", "thermo_modify flush yes", "thermo_modify: expected format, line or lost, got 'flush'"},
+       "thermo_modify: expected format ..., line one|yaml, lost error|ignore or norm yes|no, got "
+       "0 arguments"},
+      {"", "thermo_modify flush yes",
+       "thermo_modify: expected format, line, lost or norm, got 'flush'"},
+      {"", "thermo_modify norm maybe", "thermo_modify: expected yes or no after norm, got 'maybe'"},
+      // compute_modify
+      {"", "compute_modify thermo_temp",
+       "compute_modify: expected thermo_temp KEYWORD VALUE ..., got 1 argument"},
+      {"compute prho all sph/rho/atom", "compute_modify prho dynamic yes",
+       "compute_modify: expected thermo_temp (the temperature that thermo's temp prints; sph's "
+       "own computes take no compute_modify keywords), got 'prho'"},
+      {"", "compute_modify thermo_temp extra/dof -1",
+       "compute_modify: expected N, a non-negative number, after extra/dof, got '-1'"},
+      {"", "compute_modify thermo_temp dynamic maybe",
+       "compute_modify: expected yes or no after dynamic, got 'maybe'"},
+      {"", "compute_modify thermo_temp dynamic",
+       "compute_modify: expected thermo_temp KEYWORD VALUE ..., got 2 arguments"},
+      {"", "compute_modify thermo_temp extra/dof 1 dynamic",
+       "compute_modify: expected yes or no after dynamic, got nothing"},
       {"", "thermo_modify line multi",
        "thermo_modify: expected one or yaml after line, got 'multi'"},
       {"", "thermo_modify lost ignore line",

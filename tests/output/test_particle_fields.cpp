@@ -26,6 +26,7 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
       {"fz", {1, [](Particles& P, int) -> double& { return P.f[1][2]; }}},
       {"force", {3, [](Particles& P, int c) -> double& { return P.f[1][c]; }}},
       {"rho", {1, [](Particles& P, int) -> double& { return P.rho[1]; }}},
+      {"density", {1, [](Particles& P, int) -> double& { return P.rho[1]; }}},
       {"p", {1, [](Particles& P, int) -> double& { return P.p[1]; }}},
       {"e", {1, [](Particles& P, int) -> double& { return P.e[1]; }}},
       {"drho", {1, [](Particles& P, int) -> double& { return P.drho[1]; }}},
@@ -71,7 +72,7 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
   CHECK(canonical == std::set<std::string>{"id", "type", "mass", "position", "velocity", "force",
                                            "rho", "p", "e", "drho", "soundSpeed"});
   CHECK(scalarParticleFieldNames() ==
-        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c");
+        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density");
 }
 
 TEST_CASE("outputValues interleaves components of the owned particles only", "[output]") {

@@ -33,9 +33,24 @@ TEST_CASE("every thermo keyword has its value over the owned particles", "[outpu
   knownParticles(s);
   const RunStats stats = knownStats();
   const std::vector<std::pair<std::string, double>> table = {
-      {"step", 7},       {"time", 0.5},       {"dt", 0.001}, {"atoms", 3}, {"ke", 25.25},
-      {"rhomin", 990.5}, {"rhomax", 1012.25}, {"pmin", -20}, {"pmax", 10}, {"vmax", 5},
-      {"neigh", 12},     {"cpu", 2.5},        {"tps", 40},
+      {"step", 7},
+      {"time", 0.5},
+      {"dt", 0.001},
+      {"atoms", 3},
+      {"ke", 25.25},
+      {"rhomin", 990.5},
+      {"rhomax", 1012.25},
+      {"pmin", -20},
+      {"pmax", 10},
+      {"vmax", 5},
+      {"neigh", 12},
+      {"cpu", 2.5},
+      {"tps", 40},
+      // LAMMPS's: 2 KE / ((3 N - 3) k_B) in 3D; pe 0 (no potential); the box's volume
+      {"temp", 2 * 25.25 / (6 * 1.380649e-23)},
+      {"pe", 0},
+      {"etotal", 25.25},
+      {"vol", 1},
   };
   REQUIRE(table.size() == thermoKeywordNames().size());
   for (const auto& [name, value] : table) {
@@ -45,13 +60,23 @@ TEST_CASE("every thermo keyword has its value over the owned particles", "[outpu
     REQUIRE(v);
     CHECK(*v == Approx(value).epsilon(1e-14));
   }
-  CHECK_FALSE(thermoKeyword(s, stats, "temp"));
-  CHECK_FALSE(isThermoKeyword("temp"));
+  CHECK_FALSE(thermoKeyword(s, stats, "press"));
+  CHECK_FALSE(isThermoKeyword("press"));
+  // compute_modify thermo_temp extra/dof 0: all 3 N degrees of freedom.
+  s.thermo.extraDof = 0.0;
+  CHECK(*thermoKeyword(s, stats, "temp") == Approx(2 * 25.25 / (9 * 1.380649e-23)));
+  // In 2D: 2 N - 2 degrees of freedom, and vol is the area.
+  s.thermo.extraDof.reset();
+  s.dimension = 2;
+  CHECK(*thermoKeyword(s, stats, "temp") == Approx(2 * 25.25 / (4 * 1.380649e-23)));
+  test::setBox(s, Vec3(0, 0, -0.5), Vec3(2, 3, 0.5));
+  CHECK(*thermoKeyword(s, stats, "vol") == 6.0);
 }
 
 TEST_CASE("thermo keywords without particles are 0", "[output]") {
   System s;
-  for (const char* name : {"atoms", "ke", "rhomin", "rhomax", "pmin", "pmax", "vmax"}) {
+  for (const char* name :
+       {"atoms", "ke", "rhomin", "rhomax", "pmin", "pmax", "vmax", "temp", "pe", "etotal", "vol"}) {
     INFO(name);
     CHECK(*thermoKeyword(s, RunStats{}, name) == 0.0);
   }
@@ -93,6 +118,27 @@ TEST_CASE("thermo_modify formats and columns as wide as their names", "[output]"
         "step   ke           pmax            v_h      atoms");
   CHECK(thermoLine(s, s.thermo, stats, host) ==
         "7      ke=25.25%             10              6          3");
+}
+
+TEST_CASE("thermo_modify norm yes prints the extensive columns per particle", "[output]") {
+  test::TestSession t;
+  System& s = t.session().system();
+  knownParticles(s);
+  REQUIRE_FALSE(
+      t.run("compute msum all reduce sum mass\n"
+            "compute mmax all reduce max mass\n"
+            "variable k equal ke\n"
+            "thermo_style custom ke etotal pe c_msum c_mmax v_k rhomax\n"
+            "thermo_modify format float %g\n"));
+  const RunStats stats = knownStats();
+  ExpressionHost& host = t.session().expressionHost();
+  const std::string asIs = "25.25  25.25  0    3.5      2 25.25 1012.25";
+  CHECK(thermoLine(s, s.thermo, stats, host) == asIs);
+  REQUIRE_FALSE(t.run("thermo_modify norm yes\n"));
+  // ke, etotal, pe and a sum over 3 particles; a maximum, a variable and rhomax as they are.
+  CHECK(thermoLine(s, s.thermo, stats, host) == "8.41667 8.41667  0 1.16667      2 25.25 1012.25");
+  REQUIRE_FALSE(t.run("thermo_modify norm no\n"));
+  CHECK(thermoLine(s, s.thermo, stats, host) == asIs);
 }
 
 TEST_CASE("thermo v_NAME and c_ID columns", "[output]") {

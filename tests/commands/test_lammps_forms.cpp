@@ -1,0 +1,138 @@
+// LAMMPS's and LIGGGHTS's forms that scripts already hold: the settings that mean nothing in
+// sph (each one NOTE, nothing changed), EDGE in regions, a 2D box from z = 0, universe and
+// uloop variables, and the density field.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/state_description.h"
+#include "domain/region_block.h"
+#include "test_session.h"
+
+using namespace sph;
+using sph::test::TestSession;
+
+namespace {
+// A 2D scene of 4 x 2 particles in a box of 4 x 2 lattice cells.
+const char* kScene =
+    "dimension 2\n"
+    "lattice sq 0.001\n"
+    "region box block 0 4 0 2 -0.5 0.5\n"
+    "create_box 1 box\n"
+    "create_atoms 1 box\n"
+    "mass 1 1e-3\n";
+}  // namespace
+
+TEST_CASE("LAMMPS's settings without meaning here print one NOTE and change nothing",
+          "[commands][lammps]") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"newton on",
+       "NOTE: newton: sph decides Newton's third law itself (its pair loop computes a pair once "
+       "within a chunk of columns and from both sides across chunks); nothing changed"},
+      {"newton off off", ""},
+      {"atom_modify map array sort 0 0",
+       "NOTE: atom_modify: sph keeps its own map from IDs to particles and sorts the particles "
+       "by cell at every neighbour rebuild; nothing changed"},
+      {"atom_modify id yes first all", ""},
+      {"communicate single vel yes",
+       "NOTE: communicate: sph's ghost particles always carry positions, velocities, densities "
+       "and pressures out to the neighbour cutoff; nothing changed"},
+      {"comm_modify mode single cutoff 0.01 vel yes",
+       "NOTE: comm_modify: sph's ghost particles always carry positions, velocities, densities "
+       "and pressures out to the neighbour cutoff; nothing changed"},
+  };
+  for (const auto& [line, note] : cases) {
+    INFO(line);
+    TestSession t;
+    REQUIRE_FALSE(t.run(kScene));
+    const std::string before = describeState(t.session().system(), t.session().variables());
+    t.output();
+    REQUIRE_FALSE(t.run(line + "\n"));
+    const std::string printed = t.output();
+    // Exactly one NOTE line; the line's first word names the command.
+    CHECK(std::count(printed.begin(), printed.end(), '\n') == 1);
+    CHECK(printed.rfind("NOTE: " + line.substr(0, line.find(' ')) + ": ", 0) == 0);
+    if (!note.empty()) CHECK(printed == note + "\n");
+    CHECK(t.errors().empty());
+    CHECK(describeState(t.session().system(), t.session().variables()) == before);
+  }
+}
+
+TEST_CASE(
+    "compute_modify thermo_temp extra/dof sets temp's degrees of freedom; thermo_style "
+    "resets it",
+    "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(t.run(kScene));
+  t.output();
+  REQUIRE_FALSE(t.run("compute_modify thermo_temp dynamic yes\n"));
+  CHECK(t.output() ==
+        "NOTE: compute_modify: sph's temperature counts the particles of every step, as with "
+        "dynamic yes; dynamic changed nothing\n");
+  CHECK_FALSE(t.session().system().thermo.extraDof.has_value());
+  REQUIRE_FALSE(t.run("compute_modify thermo_temp extra/dof 0 dynamic no\n"));
+  CHECK(t.session().system().thermo.extraDof == 0.0);
+  REQUIRE_FALSE(t.run("compute_modify thermo_temp extra 1.5\n"));
+  CHECK(t.session().system().thermo.extraDof == 1.5);
+  REQUIRE_FALSE(t.run("thermo_style custom step temp\n"));
+  CHECK_FALSE(t.session().system().thermo.extraDof.has_value());
+}
+
+TEST_CASE("EDGE in a region bound is the box's face, in metres whatever the units",
+          "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(t.run(kScene));
+  // Lattice units (0.001 m): 2 -> 0.002 m; EDGE -> the box face (0 .. 0.004 m in x).
+  REQUIRE_FALSE(
+      t.run("region right block 2 EDGE EDGE EDGE EDGE EDGE\n"
+            "region low block EDGE EDGE -INF 0.0005 EDGE EDGE units box\n"
+            "group right region right\n"
+            "group low region low\n"));
+  const auto& regions = t.session().system().regions;
+  Vec3 lo, hi;
+  regions.at("right")->bounds(lo, hi);
+  CHECK(lo.x() == 0.002);
+  CHECK(hi.x() == 0.004);
+  CHECK(lo.y() == 0.0);
+  CHECK(hi.y() == 0.002);
+  CHECK(lo.z() == -0.0005);
+  CHECK(hi.z() == 0.0005);
+  regions.at("low")->bounds(lo, hi);
+  CHECK(lo.y() == -std::numeric_limits<double>::infinity());
+  CHECK(hi.y() == 0.0005);
+  // The particles sit at cell corners: x = 0, 1, 2, 3 mm and y = 0, 1 mm.
+  REQUIRE_FALSE(t.run("print \"$(count(right)) $(count(low))\"\n"));
+  CHECK(t.output().find("4 4\n") != std::string::npos);
+  // A lower bound above the upper one, once EDGE is resolved.
+  CHECK(t.errorOf("region bad block 5 EDGE EDGE EDGE EDGE EDGE") ==
+        "ERROR: region block: expected XHI >= XLO, got 'EDGE' (in.test:1)");
+}
+
+TEST_CASE("a 2D box may start at z = 0, as in LAMMPS", "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run("dimension 2\n"
+            "lattice sq 0.01\n"
+            "region box block 0 10 0 4 0 0.1\n"
+            "create_box 1 box\n"
+            "create_atoms 1 box\n"));
+  const System& s = t.session().system();
+  CHECK(s.box.lo.z() == 0.0);
+  CHECK(s.particles.owned() == 40);
+  for (size_t i = 0; i < s.particles.owned(); ++i) CHECK(s.particles.x[i].z() == 0.0);
+}
+
+TEST_CASE("universe and uloop variables are index and loop on one partition",
+          "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run("variable a universe x y\n"
+            "variable n uloop 10 pad\n"
+            "print \"${a} ${n}\"\n"
+            "next a n\n"
+            "print \"${a} ${n}\"\n"
+            "variable a universe z\n"  // exists already: unchanged, as index
+            "print \"${a}\"\n"));
+  CHECK(t.output() == "x 01\ny 02\ny\n");
+}
