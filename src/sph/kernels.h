@@ -69,15 +69,43 @@ struct WendlandKernel {
   }
 };
 
+// Lucy (1977), the kernel of LAMMPS's SPH package, support s = 2h, q = r/s:
+//   W = σ/s^d (1 + 3q)(1 - q)³ for q < 1, σ = 5/π in 2D, 105/(16π) in 3D.
+// dW/dq = -12 q (1 - q)², so (1/r) dW/dr = -12 σ/s^(d+2) (1 - q)², without a 1/q singularity.
+template <int Dim>
+struct LucyKernel {
+  static constexpr int dimension = Dim;
+  double h, invH, norm;
+  explicit LucyKernel(double smoothing)
+      : h(smoothing),
+        invH(1.0 / smoothing),
+        norm((Dim == 2 ? 5.0 / std::numbers::pi : 105.0 / (16.0 * std::numbers::pi)) /
+             std::pow(2.0 * smoothing, Dim)) {}
+  double support() const { return 2.0 * h; }
+  double W(double r) const { return r * invH < 2.0 ? WInside(r) : 0.0; }
+  double gradFactor(double r) const { return r * invH < 2.0 ? gradFactorInside(r) : 0.0; }
+  // The same for r < 2h, without the range check (the pair loop masks r < 2h itself).
+  double WInside(double r) const {
+    const double q = 0.5 * r * invH, t = 1.0 - q;
+    return norm * (1.0 + 3.0 * q) * t * t * t;
+  }
+  double gradFactorInside(double r) const {
+    const double t = 1.0 - 0.5 * r * invH;
+    return -3.0 * norm * invH * invH * t * t;
+  }
+};
+
 // Calls f(kernel) with the concrete kernel for (kind, dimension): the one place a run picks
 // its kernel type, so every loop after it is specialised at compile time.
 template <typename F>
 decltype(auto) withKernel(KernelKind kind, int dimension, double h, F&& f) {
   if (dimension == 2) {
     if (kind == KernelKind::Wendland) return f(WendlandKernel<2>(h));
+    if (kind == KernelKind::Lucy) return f(LucyKernel<2>(h));
     return f(CubicSplineKernel<2>(h));
   }
   if (kind == KernelKind::Wendland) return f(WendlandKernel<3>(h));
+  if (kind == KernelKind::Lucy) return f(LucyKernel<3>(h));
   return f(CubicSplineKernel<3>(h));
 }
 

@@ -88,5 +88,7 @@ extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<WendlandKernel<3>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<CubicSplineKernel<2>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned);
+extern template LoopFunction selectLoop<LucyKernel<2>>(Traversal, unsigned);
+extern template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
 
 }  // namespace sph::pair_loop

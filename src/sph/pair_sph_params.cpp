@@ -5,7 +5,15 @@
 namespace sph {
 
 const char* kernelName(KernelKind kernel) {
-  return kernel == KernelKind::Wendland ? "wendland" : "cubicspline";
+  switch (kernel) {
+    case KernelKind::Wendland:
+      return "wendland";
+    case KernelKind::Lucy:
+      return "lucy";
+    case KernelKind::CubicSpline:
+      break;
+  }
+  return "cubicspline";
 }
 
 namespace {

@@ -5,8 +5,8 @@
 
 namespace sph {
 
-enum class KernelKind { CubicSpline, Wendland };
-// The kernel's name as pair_style writes it: "cubicspline" or "wendland".
+enum class KernelKind { CubicSpline, Wendland, Lucy };
+// The kernel's name as pair_style writes it: "cubicspline", "wendland" or "lucy".
 const char* kernelName(KernelKind kernel);
 
 // Monaghan (1992) artificial viscosity Π_ab = (-α c μ + β μ²)/ρ̄ for approaching pairs, with

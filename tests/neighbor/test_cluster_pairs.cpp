@@ -90,7 +90,7 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
 TEST_CASE("the pair loop over cluster pairs equals the loop over the index list",
           "[neighbor][pair]") {
   for (int dimension : {2, 3}) {
-    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline, KernelKind::Lucy}) {
       // Every term (the generic loop) and the dam break's terms (a compiled loop).
       for (const bool everyTerm : {true, false}) {
         for (bool ghosts : {false, true}) {

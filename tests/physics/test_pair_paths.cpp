@@ -113,7 +113,7 @@ void compute(Particles& P, Over over, const PairSphParams& pair, const PhysicsCo
 TEST_CASE("every compiled combination of terms, and the generic loop, gives the pair formulas",
           "[physics][pair]") {
   for (int dimension : {2, 3}) {
-    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline, KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
         for (Over over : {Over::List, Over::Clusters}) {
           for (PairLoopPath path : {PairLoopPath::Compiled, PairLoopPath::Generic}) {
@@ -149,7 +149,7 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
     patch.permuteOwned(sort.order());
     sort.build(patch, dimension, 2.2 * kH);
     REQUIRE(sort.identityOrder());
-    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline, KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
         for (Over over : {Over::List, Over::Clusters}) {
           INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
@@ -160,17 +160,24 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
           Particles compiled = patch, generic = patch;
           compute(compiled, over, pair, config, dimension, PairLoopPath::Compiled);
           compute(generic, over, pair, config, dimension, PairLoopPath::Generic);
-          double scale = 0.0, worst = 0.0;
-          for (size_t i = 0; i < patch.owned(); ++i) scale = std::max(scale, compiled.f[i].norm());
+          // Each field to round-off of its largest value: a particle's dρ/dt may be the
+          // near-cancelling sum of continuity and diffusion.
+          double scale = 0.0, rhoScale = 0.0, eScale = 0.0;
+          for (size_t i = 0; i < patch.owned(); ++i) {
+            scale = std::max(scale, compiled.f[i].norm());
+            rhoScale = std::max(rhoScale, std::abs(compiled.drho[i]));
+            eScale = std::max(eScale, std::abs(compiled.de[i]));
+          }
           REQUIRE(scale > 0.0);
-          bool sameRates = true;
+          double worst = 0.0, worstRho = 0.0, worstE = 0.0;
           for (size_t i = 0; i < patch.owned(); ++i) {
             worst = std::max(worst, (compiled.f[i] - generic.f[i]).norm() / scale);
-            sameRates = sameRates && compiled.drho[i] == Approx(generic.drho[i]).epsilon(1e-12) &&
-                        compiled.de[i] == Approx(generic.de[i]).epsilon(1e-12);
+            worstRho = std::max(worstRho, std::abs(compiled.drho[i] - generic.drho[i]) / rhoScale);
+            worstE = std::max(worstE, std::abs(compiled.de[i] - generic.de[i]) / eScale);
           }
           CHECK(worst < 1e-13);
-          CHECK(sameRates);
+          CHECK(worstRho < 1e-13);
+          CHECK(worstE < 1e-13);
           // A rate the scene's terms do not give is left as it was, on either path.
           if (!(terms & (kContinuity | kDiffusion))) CHECK(generic.drho[0] == kSentinel);
           if (!(terms & kEnergy)) CHECK(generic.de[0] == kSentinel);

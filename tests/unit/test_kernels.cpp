@@ -43,6 +43,8 @@ TEST_CASE("kernels integrate to one in 2D and 3D", "[kernels]") {
     CHECK(integral(CubicSplineKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(WendlandKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(WendlandKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(LucyKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(LucyKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
   }
 }
 
@@ -51,9 +53,28 @@ TEST_CASE("kernel gradients match finite differences and vanish at the support",
   checkGradient(CubicSplineKernel<3>(0.01));
   checkGradient(WendlandKernel<2>(0.01));
   checkGradient(WendlandKernel<3>(0.01));
+  checkGradient(LucyKernel<2>(0.01));
+  checkGradient(LucyKernel<3>(0.01));
+}
+
+TEST_CASE("Lucy's kernel is LAMMPS's, whose h is the support", "[kernels]") {
+  // LAMMPS's SPH package (pair sph/heatconduction, sph/taitwater): with s the support,
+  // W = 5/(pi s^2) (1 + 3 r/s)(1 - r/s)^3 in 2D, 105/(16 pi s^3) (...) in 3D, and
+  // (1/r) dW/dr = -19.098593171027440292 (s - r)^2 / s^6 in 2D, -25.066903536973515383
+  // (s - r)^2 / s^7 in 3D.
+  const double s = 0.03, r = 0.011, q = r / s;
+  const LucyKernel<2> k2(s / 2);
+  const LucyKernel<3> k3(s / 2);
+  CHECK(k2.W(r) == Approx(5.0 / (std::numbers::pi * s * s) * (1 + 3 * q) * std::pow(1 - q, 3)));
+  CHECK(k3.W(r) ==
+        Approx(105.0 / (16 * std::numbers::pi * s * s * s) * (1 + 3 * q) * std::pow(1 - q, 3)));
+  CHECK(k2.gradFactor(r) == Approx(-19.098593171027440292 * (s - r) * (s - r) / std::pow(s, 6)));
+  CHECK(k3.gradFactor(r) == Approx(-25.066903536973515383 * (s - r) * (s - r) / std::pow(s, 7)));
 }
 
 TEST_CASE("the run-time kernel choice gives the same values as the types", "[kernels]") {
   CHECK(kernelValue(KernelKind::Wendland, 2, 0.1, 0.05) == WendlandKernel<2>(0.1).W(0.05));
   CHECK(kernelValue(KernelKind::CubicSpline, 3, 0.1, 0.15) == CubicSplineKernel<3>(0.1).W(0.15));
+  CHECK(kernelValue(KernelKind::Lucy, 2, 0.1, 0.15) == LucyKernel<2>(0.1).W(0.15));
+  CHECK(kernelValue(KernelKind::Lucy, 3, 0.1, 0.05) == LucyKernel<3>(0.1).W(0.05));
 }

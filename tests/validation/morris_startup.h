@@ -17,11 +17,14 @@ struct MorrisStartUp {
   double steady;                    // L2 error of the fluid (type 1) in memory at t = 1 s
 };
 
-// Runs `flow` at N = 20 with `wall` (half or layer), requires that it reached t = 1 s and wrote
-// its profiles, and lets `visit(particles)` look at the final state for the case's own checks.
+// Runs `flow` at N = 20 with `wall` (half or layer) and the case's kernel unless `kernel` names
+// another, requires that it reached t = 1 s and wrote its profiles, and lets
+// `visit(particles)` look at the final state for the case's own checks.
 template <typename Visit>
-MorrisStartUp runMorrisStartUp(const std::string& flow, const std::string& wall, Visit&& visit) {
-  ValidationRun run(flow, "variable N index 20\nvariable wall index " + wall + "\n");
+MorrisStartUp runMorrisStartUp(const std::string& flow, const std::string& wall, Visit&& visit,
+                               const std::string& kernel = "") {
+  ValidationRun run(flow, "variable N index 20\nvariable wall index " + wall + "\n" +
+                              (kernel.empty() ? "" : "variable kernel index " + kernel + "\n"));
   INFO(run.error().value_or(""));
   REQUIRE_FALSE(run.error());
   CHECK(run.system().time == Approx(1.0).epsilon(1e-12));

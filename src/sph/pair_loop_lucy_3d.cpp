@@ -1,0 +1,7 @@
+// The pair loop for Lucy's kernel in 3D: each compiled combination of terms and the generic
+// loop, over both traversals.
+#include "sph/pair_loop_impl.h"
+
+namespace sph::pair_loop {
+template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
+}  // namespace sph::pair_loop
