@@ -14,7 +14,8 @@
 namespace sph::commands {
 
 namespace {
-enum class Field { Mass, Density, Vx, Vy, Vz, Type, Energy };
+// ParticleEnergy: LAMMPS's sph/e, the internal energy of the particle (J), m e.
+enum class Field { Mass, Density, Vx, Vy, Vz, Type, Energy, ParticleEnergy };
 
 // One KEYWORD VALUE pair, validated.
 struct Setting {
@@ -34,6 +35,8 @@ std::string requirement(Field f, int ntypes) {
       return "a density in kg/m^3 (> 0)";
     case Field::Energy:
       return "a specific internal energy in J/kg (>= 0)";
+    case Field::ParticleEnergy:
+      return "a particle's internal energy in J (>= 0)";
     case Field::Type:
       return fmt::format("a type from 1 to {}", ntypes);
     default:
@@ -47,6 +50,7 @@ bool valid(Field f, double v, int ntypes, int dimension) {
     case Field::Density:
       return std::isfinite(v) && v > 0.0;
     case Field::Energy:
+    case Field::ParticleEnergy:
       return std::isfinite(v) && v >= 0.0;
     case Field::Type:
       return v == std::floor(v) && v >= 1.0 && v <= ntypes;
@@ -65,10 +69,19 @@ std::vector<Setting> parseSettings(const Session& session, const Args& args) {
     st.keyword = args[i];
     static const std::vector<std::string_view> names{
         "mass", "density", "meso_rho", "sph/rho", "vx", "vy", "vz", "type", "e", "meso_e", "sph/e"};
-    static const Field fields[] = {Field::Mass,   Field::Density, Field::Density, Field::Density,
-                                   Field::Vx,     Field::Vy,      Field::Vz,      Field::Type,
-                                   Field::Energy, Field::Energy,  Field::Energy};
-    st.field = fields[args.choice(i, names, "mass, density, meso_rho, vx, vy, vz, type or e")];
+    static const Field fields[] = {Field::Mass,
+                                   Field::Density,
+                                   Field::Density,
+                                   Field::Density,
+                                   Field::Vx,
+                                   Field::Vy,
+                                   Field::Vz,
+                                   Field::Type,
+                                   Field::Energy,
+                                   Field::ParticleEnergy,
+                                   Field::ParticleEnergy};
+    st.field =
+        fields[args.choice(i, names, "mass, density, meso_rho, vx, vy, vz, type, e or sph/e")];
     const std::string what = requirement(st.field, s.ntypes) + " or v_NAME";
     if (st.field == Field::Mass && i + 1 < args.size() && args[i + 1] == "auto") {
       const double rho0 =
@@ -156,6 +169,13 @@ void run(Session& session, const Args& args) {
                                                    requirement(st.field, s.ntypes), v,
                                                    st.value.variable, s.particles.id[i]));
         }
+        // LAMMPS's sph/e is the particle's energy; sph keeps e per kilogram.
+        if (st.field == Field::ParticleEnergy && !(s.particles.mass[i] > 0.0)) {
+          args.failWith(st.value.word,
+                        fmt::format("{} is a particle's energy, e m: particle {} needs its "
+                                    "mass first (mass or set ... mass)",
+                                    st.keyword, s.particles.id[i]));
+        }
         values[k].push_back(v);
       }
     }
@@ -185,6 +205,9 @@ void run(Session& session, const Args& args) {
           break;
         case Field::Energy:
           P.e[i] = P.eHalf[i] = v;
+          break;
+        case Field::ParticleEnergy:
+          P.e[i] = P.eHalf[i] = v / P.mass[i];
           break;
       }
     }
@@ -221,7 +244,9 @@ Keywords (any number, applied in order):
   density RHO       density in kg/m^3 (> 0); meso_rho and sph/rho are the same keyword
   vx|vy|vz V        a velocity component in m/s (vz = 0 in 2D)
   type T            a type from 1 to NTYPES
-  e E               specific internal energy in J/kg (>= 0); meso_e and sph/e are the same
+  e E               specific internal energy in J/kg (>= 0)
+  sph/e E           LAMMPS's internal energy of the particle in J (>= 0): sets e = E / m,
+                    so the mass must be set first; meso_e is the same keyword
 Any VALUE may be v_NAME: an atom-style variable is evaluated for each particle, an equal-
 style one as it is. All values are computed from the state before the command and checked
 before anything changes.

@@ -136,3 +136,35 @@ TEST_CASE("universe and uloop variables are index and loop on one partition",
             "print \"${a}\"\n"));
   CHECK(t.output() == "x 01\ny 02\ny\n");
 }
+
+TEST_CASE("set sph/e is LAMMPS's energy of the particle: e = E / m", "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run("dimension 2\n"
+            "lattice sq 1.0\n"
+            "region box block 0 4 0 1 -0.5 0.5 units box\n"
+            "create_box 2 box\n"
+            "create_atoms 1 box\n"
+            "region right block 2 EDGE EDGE EDGE EDGE EDGE units box\n"
+            "set region right type 2\n"
+            "mass 1 1\n"
+            "mass 2 0.25\n"
+            // LAMMPS's shock2d: p = 0.4 rho e / m gives 1 and 0.25
+            "set type 1 sph/e 2.5\n"
+            "set type 2 sph/e 0.625 sph/rho 0.25\n"
+            "set type 1 meso_e 5 e 3\n"));
+  const Particles& P = t.session().system().particles;
+  REQUIRE(P.owned() == 4);
+  for (size_t i = 0; i < P.owned(); ++i) {
+    INFO(i);
+    CHECK(P.e[i] == (P.type[i] == 1 ? 3.0 : 2.5));
+  }
+  // The energy per particle needs the mass.
+  TestSession u;
+  REQUIRE_FALSE(
+      u.run("dimension 2\nlattice sq 1.0\nregion box block 0 2 0 1 -0.5 0.5 units box\n"
+            "create_box 1 box\ncreate_atoms 1 box\n"));
+  CHECK(u.errorOf("set group all sph/e 1") ==
+        "ERROR: set: sph/e is a particle's energy, e m: particle 1 needs its mass first (mass or "
+        "set ... mass) (in.test:1)");
+}

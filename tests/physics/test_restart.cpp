@@ -60,7 +60,7 @@ const Scene kScenes[] = {
 
 std::string sceneScript(const Scene& scene) {
   return patch(scene.periodic) + scene.commands +
-         "pair_coeff * *\nset group all mass auto 1000\nset group all sph/e 2.5e5\n"
+         "pair_coeff * *\nset group all mass auto 1000\nset group all e 2.5e5\n"
          "variable u atom \"0.5*sin(2*PI*y/0.02)\"\nvariable w atom \"0.5*cos(2*PI*x/0.02)\"\n"
          "velocity all set v_u v_w 0\nthermo 10\n";
 }
