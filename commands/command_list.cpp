@@ -62,6 +62,8 @@ const Registry& commandRegistry() {
              // fix styles
              commands::fixNveSphEntry,
              commands::fixNveSphStationaryEntry,
+             commands::fixSphEntry,
+             commands::fixSphStationaryEntry,
              commands::fixSphPressureEntry,
              commands::fixSphDensityContinuityEntry,
              commands::fixSphDensitySummationEntry,

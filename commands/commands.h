@@ -74,6 +74,8 @@ Entry regionIntersectEntry();
 
 Entry fixNveSphEntry();
 Entry fixNveSphStationaryEntry();
+Entry fixSphEntry();
+Entry fixSphStationaryEntry();
 Entry fixSphPressureEntry();
 Entry fixSphDensityContinuityEntry();
 Entry fixSphDensitySummationEntry();

@@ -14,8 +14,9 @@ namespace {
 // The first half of the step for the group's particles, in one pass over them: the kick-drift
 // of the moving ones (per component: a 2D scene does no z work), and the half and full steps
 // of ρ and e where the scene evolves them.
+// `predict`: how far ρ and e are advanced for the forces (Δt, or ½Δt in LAMMPS's scheme).
 template <int Dim, bool Move, bool Continuity, bool Energy>
-void initialStep(Particles& P, double dt, std::uint32_t bit) {
+void initialStep(Particles& P, double dt, double predict, std::uint32_t bit) {
   const auto x = P.x.pointers(), v = P.v.pointers(), f = P.f.pointers();
   const auto vHalf = P.vHalf.pointers();
   const double* mass = P.mass.data();
@@ -39,12 +40,12 @@ void initialStep(Particles& P, double dt, std::uint32_t bit) {
     if constexpr (Continuity) {
       const double old = rho[i], halfOld = rhoHalf[i];
       rhoHalf[i] = member ? old + 0.5 * dt * drho[i] : halfOld;
-      rho[i] = member ? old + dt * drho[i] : old;
+      rho[i] = member ? old + predict * drho[i] : old;
     }
     if constexpr (Energy) {
       const double old = e[i], halfOld = eHalf[i];
       eHalf[i] = member ? old + 0.5 * dt * de[i] : halfOld;
-      e[i] = member ? old + dt * de[i] : old;
+      e[i] = member ? old + predict * de[i] : old;
     }
   }
 }
@@ -114,11 +115,12 @@ void withCase(int dimension, bool move, bool continuity, bool energy, F&& f) {
 void FixNveSph::initialIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
+  const double predict = scheme_ == Scheme::Lammps ? 0.5 * dt : dt;
   const bool continuity = context.config.continuity, energy = context.config.energy;
   if (stationary_ && !continuity && !energy) return;
   withCase(P.dimension(), !stationary_, continuity, energy,
            [&]<int Dim, bool Move, bool Continuity, bool Energy>() {
-             initialStep<Dim, Move, Continuity, Energy>(P, dt, groupBit());
+             initialStep<Dim, Move, Continuity, Energy>(P, dt, predict, groupBit());
            });
 }
 

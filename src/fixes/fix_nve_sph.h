@@ -11,17 +11,26 @@ namespace sph {
 //   forces at (x, v*, ρ*, e*)
 //   v = v½ + ½Δt a,  ρ = ρ½ + ½Δt dρ,  e = e½ + ½Δt de      (finalIntegrate)
 // Second order in Δt. `stationary` particles (walls) keep x and v; their ρ and e evolve.
+//
+// LAMMPS's fix sph and sph/stationary (FixSPH::initial_integrate) are the same scheme but for
+// the ρ and e the forces see: ρ½ and e½, half a step behind (Scheme::Lammps).
 class FixNveSph : public Fix {
  public:
-  FixNveSph(std::string id, std::string group, std::uint32_t bit, bool stationary)
-      : Fix(std::move(id), std::move(group), bit), stationary_(stationary) {}
-  std::string style() const override { return stationary_ ? "nve/sph/stationary" : "nve/sph"; }
+  enum class Scheme { Predicted, Lammps };
+  FixNveSph(std::string id, std::string group, std::uint32_t bit, bool stationary,
+            Scheme scheme = Scheme::Predicted)
+      : Fix(std::move(id), std::move(group), bit), stationary_(stationary), scheme_(scheme) {}
+  std::string style() const override {
+    if (scheme_ == Scheme::Lammps) return stationary_ ? "sph/stationary" : "sph";
+    return stationary_ ? "nve/sph/stationary" : "nve/sph";
+  }
   std::string describe() const override { return style(); }
   void initialIntegrate(RunContext& context) override;
   void finalIntegrate(RunContext& context) override;
 
  private:
   bool stationary_;
+  Scheme scheme_;
 };
 
 }  // namespace sph
