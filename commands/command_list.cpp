@@ -103,6 +103,9 @@ const Registry& commandRegistry() {
              commands::computeReduceEntry,
              commands::computeSphRhoAtomEntry,
              commands::computeSphPAtomEntry,
+             commands::computeSphEAtomEntry,
+             commands::computeKeEntry,
+             commands::computeKeAtomEntry,
              commands::computeSphIntegrityAtomEntry,
              commands::computeSphProbeEntry,
          }) {

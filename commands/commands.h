@@ -108,6 +108,9 @@ Entry dumpCustomEntry();
 Entry computeReduceEntry();
 Entry computeSphRhoAtomEntry();
 Entry computeSphPAtomEntry();
+Entry computeSphEAtomEntry();
+Entry computeKeEntry();
+Entry computeKeAtomEntry();
 Entry computeSphIntegrityAtomEntry();
 Entry computeSphProbeEntry();
 

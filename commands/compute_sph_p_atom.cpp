@@ -1,8 +1,7 @@
 // compute ID GROUP sph/p/atom
-#include "output/compute_sph_p_atom.h"
-
 #include "app/session.h"
 #include "commands/commands.h"
+#include "output/compute_particle_value.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -12,8 +11,8 @@ void run(Session& session, const Args& args) {
   // `compute` checked ID, GROUP and the style.
   args.expectCount(4, 0, 0, "no arguments after sph/p/atom");
   System& system = session.system();
-  system.computes.push_back(
-      std::make_unique<ComputeSphPAtom>(args[1], args[2], *system.groups.bit(args[2])));
+  system.computes.push_back(std::make_unique<ComputeParticleValue>(
+      args[1], args[2], *system.groups.bit(args[2]), kPressureAtom));
 }
 }  // namespace
 

@@ -4,10 +4,10 @@
 
 #include "commands/test_session.h"
 #include "core/error.h"
+#include "output/compute_ke.h"
+#include "output/compute_particle_value.h"
 #include "output/compute_reduce.h"
 #include "output/compute_sph_integrity_atom.h"
-#include "output/compute_sph_p_atom.h"
-#include "output/compute_sph_rho_atom.h"
 #include "output/neighbor_sum.h"
 #include "output_fixture.h"
 #include "sph/kernels.h"
@@ -64,14 +64,43 @@ TEST_CASE("compute reduce gives sum, min, max and ave over its group", "[output]
 TEST_CASE("sph/rho/atom and sph/p/atom copy rho and p, 0 outside the group", "[output]") {
   System s;
   fourParticles(s);
-  const ComputeSphRhoAtom rho("r", "g", 2u);
-  const ComputeSphPAtom p("p", "g", 2u);
+  const ComputeParticleValue rho("r", "g", 2u, kDensityAtom);
+  const ComputeParticleValue p("p", "g", 2u, kPressureAtom);
   CHECK(rho.perParticle());
   CHECK(p.perParticle());
   CHECK(rho.values(s) == std::vector<double>{1000, 0, 990, 0});
   CHECK(p.values(s) == std::vector<double>{5, 0, 15, 0});
-  CHECK(ComputeSphRhoAtom("r", "all", 1u).values(s) == std::vector<double>{1000, 1010, 990, 1005});
+  CHECK(ComputeParticleValue("r", "all", 1u, kDensityAtom).values(s) ==
+        std::vector<double>{1000, 1010, 990, 1005});
   CHECK_THROWS_AS(rho.scalar(s), RunError);
+  CHECK(rho.describe() == "sph/rho/atom: per-particle density rho (kg/m^3) of group g");
+}
+
+TEST_CASE("sph/e/atom is m e (LAMMPS's esph), ke/atom m v^2 / 2, ke their group's sum",
+          "[output]") {
+  System s;
+  fourParticles(s);
+  Particles& P = s.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    P.e[i] = 10.0 * static_cast<double>(i + 1);
+    P.v[i] = Vec3(static_cast<double>(i), 1.0, 0.0);
+  }
+  std::vector<double> energy, kinetic;
+  double groupKe = 0.0;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    const bool in = P.groupMask[i] & 2u;
+    energy.push_back(in ? P.mass[i] * P.e[i] : 0.0);
+    kinetic.push_back(in ? 0.5 * P.mass[i] * (i * i + 1.0) : 0.0);
+    groupKe += kinetic.back();
+  }
+  CHECK(ComputeParticleValue("e", "g", 2u, kEnergyAtom).values(s) == energy);
+  CHECK(ComputeParticleValue("k", "g", 2u, kKineticEnergyAtom).values(s) == kinetic);
+  const ComputeKe ke("ke", "g", 2u);
+  REQUIRE(groupKe > 0.0);
+  CHECK(ke.scalar(s) == groupKe);
+  CHECK(ke.extensive());
+  CHECK_FALSE(ke.perParticle());
+  CHECK_THROWS_AS(ke.values(s), RunError);
 }
 
 TEST_CASE("compute reduce of a per-particle compute", "[output]") {
