@@ -20,6 +20,10 @@ class Dump {
   std::uint32_t groupBit() const { return groupBit_; }
   int every() const { return every_; }
   void setEvery(int every) { every_ = every; }
+  // dump_modify first yes (LAMMPS's): also write at the start of the next run, whatever its
+  // step.
+  bool first() const { return first_; }
+  void setFirst(bool first) { first_ = first, firstWritten = false; }
 
   virtual std::string style() const = 0;
   virtual std::string describe() const = 0;
@@ -33,11 +37,13 @@ class Dump {
 
   // The step last written, so consecutive runs do not write the same step twice.
   std::int64_t lastWrittenStep = -1;
+  bool firstWritten = false;  // the snapshot `first` asks for is written
 
  private:
   std::string id_, group_;
   std::uint32_t groupBit_;
   int every_;
+  bool first_ = false;
 };
 
 }  // namespace sph

@@ -84,8 +84,10 @@ class Runner {
   void setup();
   void computeForces(RunContext& context);
   void step(RunContext& context);
-  void output(bool force);
-  void writeDumps();
+  // `force`: thermo whatever the step; `runStart`: the set-up output of a run (dump_modify
+  // first).
+  void output(bool force, bool runStart);
+  void writeDumps(bool runStart);
   void writeRestartIfDue();
   void showProgress(std::int64_t done, std::int64_t total);
 
@@ -178,11 +180,15 @@ void Runner::step(RunContext& context) {
   for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->endOfStep(context); });
 }
 
-void Runner::writeDumps() {
+void Runner::writeDumps(bool runStart) {
   for (const auto& dump : system_.dumps) {
-    if (system_.step % dump->every() != 0 || dump->lastWrittenStep == system_.step) continue;
+    const bool first = runStart && dump->first() && !dump->firstWritten;
+    if ((system_.step % dump->every() != 0 && !first) || dump->lastWrittenStep == system_.step) {
+      continue;
+    }
     agreeOnFailure(world(), [&] { dump->write(system_); });
     dump->lastWrittenStep = system_.step;
+    dump->firstWritten = dump->firstWritten || first;
   }
 }
 
@@ -203,7 +209,7 @@ void Runner::writeRestartIfDue() {
   }
 }
 
-void Runner::output(bool force) {
+void Runner::output(bool force, bool runStart) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.cpuSeconds = seconds;
   stats_.neighborPairs = world().sum(neighbors_.candidatePairs());
@@ -212,7 +218,7 @@ void Runner::output(bool force) {
     session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
     lastThermoStep_ = system_.step;
   }
-  writeDumps();
+  writeDumps(runStart);
 }
 
 void Runner::showProgress(std::int64_t done, std::int64_t total) {
@@ -275,7 +281,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
                                                  neighbors_.pairsUseList()));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
-  output(firstChunk);
+  output(firstChunk, firstChunk);
 
   for (std::int64_t k = 0; k < steps; ++k) {
     threads.beforeStep();
@@ -301,7 +307,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     stats_.stepsPerSecond =
         static_cast<double>(k + 1) /
         std::max(1e-12, std::chrono::duration<double>(Clock::now() - start_).count());
-    output(lastChunk && k + 1 == steps);
+    output(lastChunk && k + 1 == steps, false);
     writeRestartIfDue();
     showProgress(k + 1, steps);
   }

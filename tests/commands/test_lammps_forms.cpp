@@ -168,3 +168,35 @@ TEST_CASE("set sph/e is LAMMPS's energy of the particle: e = E / m", "[commands]
         "ERROR: set: sph/e is a particle's energy, e m: particle 1 needs its mass first (mass or "
         "set ... mass) (in.test:1)");
 }
+
+TEST_CASE("dump_modify first yes writes at the start of the next run whatever its step",
+          "[commands][lammps]") {
+  const std::string dir = (std::filesystem::temp_directory_path() / "sph_dump_first").string();
+  std::filesystem::remove_all(dir);
+  TestSession t;
+  REQUIRE_FALSE(t.run("boundary f f p\n" + std::string(kScene) +
+                      "pair_style sph wendland 0.0013\npair_coeff * *\nset group all density "
+                      "1000\nfix eos all sph/pressure Tait 1e4 1000 7\nfix i all nve/sph\n"
+                      "timestep 1e-5\nrun 3\n"
+                      "dump d all custom 10 " +
+                      dir +
+                      "/a.txt id x\n"
+                      "dump e all custom 10 " +
+                      dir +
+                      "/b.txt id x\n"
+                      "dump_modify d first yes\n"
+                      "run 12\nrun 5\n"));
+  const auto steps = [&](const std::string& file) {
+    std::ifstream in(dir + "/" + file);
+    std::string line, out;
+    while (std::getline(in, line)) {
+      if (line == "ITEM: TIMESTEP") std::getline(in, line), out += line + " ";
+    }
+    return out;
+  };
+  // Steps 3 .. 15, then 15 .. 20. d: step 3 (the start of the run after dump_modify, once: not
+  // step 15), then the multiples of 10; e: the multiples only.
+  CHECK(steps("a.txt") == "3 10 20 ");
+  CHECK(steps("b.txt") == "10 20 ");
+  std::filesystem::remove_all(dir);
+}
