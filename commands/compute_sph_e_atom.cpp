@@ -1,18 +1,12 @@
 // compute ID GROUP sph/e/atom
-#include "app/session.h"
 #include "commands/commands.h"
-#include "output/compute_particle_value.h"
-#include "shell/args.h"
+#include "commands/particle_value_compute.h"
 
 namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  // `compute` checked ID, GROUP and the style.
-  args.expectCount(4, 0, 0, "no arguments after sph/e/atom");
-  System& system = session.system();
-  system.computes.push_back(std::make_unique<ComputeParticleValue>(
-      args[1], args[2], *system.groups.bit(args[2]), kEnergyAtom));
+  addParticleValueCompute(session, args, kEnergyAtom);
 }
 }  // namespace
 
