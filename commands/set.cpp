@@ -159,22 +159,31 @@ void run(Session& session, const Args& args) {
   std::vector<std::vector<double>> values(settings.size());
   // (A bad value on one rank's particles is every rank's error.)
   agreeOnFailure(world(), [&] {
+    // Each picked particle's mass as the keywords before the current one leave it (sph/e
+    // divides by it).
+    std::vector<double> massNow;
+    for (size_t i : picked) massNow.push_back(s.particles.mass[i]);
     for (size_t k = 0; k < settings.size(); ++k) {
       const Setting& st = settings[k];
       values[k].reserve(picked.size());
-      for (size_t i : picked) {
-        const double v = st.value.at(session, args, i);
+      for (size_t n = 0; n < picked.size(); ++n) {
+        const size_t i = picked[n];
+        double v = st.value.at(session, args, i);
         if (!valid(st.field, v, s.ntypes, s.dimension)) {
           args.failWith(st.value.word, fmt::format("expected {}, got {} from v_{} for particle {}",
                                                    requirement(st.field, s.ntypes), v,
                                                    st.value.variable, s.particles.id[i]));
         }
+        if (st.field == Field::Mass) massNow[n] = v;
         // LAMMPS's sph/e is the particle's energy; sph keeps e per kilogram.
-        if (st.field == Field::ParticleEnergy && !(s.particles.mass[i] > 0.0)) {
-          args.failWith(st.value.word,
-                        fmt::format("{} is a particle's energy, e m: particle {} needs its "
-                                    "mass first (mass or set ... mass)",
-                                    st.keyword, s.particles.id[i]));
+        if (st.field == Field::ParticleEnergy) {
+          if (!(massNow[n] > 0.0)) {
+            args.failWith(st.value.word,
+                          fmt::format("{} is a particle's energy, e m: particle {} needs its "
+                                      "mass first (mass or set ... mass)",
+                                      st.keyword, s.particles.id[i]));
+          }
+          v /= massNow[n];
         }
         values[k].push_back(v);
       }
@@ -204,10 +213,8 @@ void run(Session& session, const Args& args) {
           P.type[i] = static_cast<int>(v);
           break;
         case Field::Energy:
+        case Field::ParticleEnergy:  // divided by the mass above
           P.e[i] = P.eHalf[i] = v;
-          break;
-        case Field::ParticleEnergy:
-          P.e[i] = P.eHalf[i] = v / P.mass[i];
           break;
       }
     }

@@ -159,6 +159,11 @@ TEST_CASE("set sph/e is LAMMPS's energy of the particle: e = E / m", "[commands]
     INFO(i);
     CHECK(P.e[i] == (P.type[i] == 1 ? 3.0 : 2.5));
   }
+  // The mass a keyword before it in the same command sets.
+  REQUIRE_FALSE(t.run("set type 1 mass 4 sph/e 2\n"));
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.type[i] == 1) CHECK(P.e[i] == 0.5);
+  }
   // The energy per particle needs the mass.
   TestSession u;
   REQUIRE_FALSE(
