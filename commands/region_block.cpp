@@ -13,20 +13,12 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   const BlockBounds bounds = blockBounds(args, 3);
-  const auto ordered = [&](const std::array<double, 6>& value, bool skipEdges) {
-    for (size_t d = 0; d < 3; ++d) {
-      if (skipEdges && (bounds.edge[2 * d] || bounds.edge[2 * d + 1])) continue;
-      if (value[2 * d] > value[2 * d + 1]) {
-        args.fail(4 + 2 * d, fmt::format("{}HI >= {}LO", "XYZ"[d], "XYZ"[d]));
-      }
-    }
-  };
   // Numbers first, as given (the units' scale keeps their order), then with EDGE resolved.
-  ordered(bounds.value, true);
+  bounds.requireOrdered(args, bounds.value, true, false);
   const RegionOptions o = regionOptions(args, 9);
   const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
   const std::array<double, 6> value = bounds.inMetres(session, args, scale);
-  ordered(value, false);
+  bounds.requireOrdered(args, value, false, false);
   BlockParams p;
   for (int d = 0; d < 3; ++d) p.lo[d] = value[2 * d], p.hi[d] = value[2 * d + 1];
   p.sideIn = o.sideIn;

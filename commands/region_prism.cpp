@@ -14,23 +14,15 @@ namespace sph::commands {
 namespace {
 void run(Session& session, const Args& args) {
   const BlockBounds bounds = blockBounds(args, 3);
-  const auto ordered = [&](const std::array<double, 6>& value, bool skipEdges) {
-    for (size_t d = 0; d < 3; ++d) {
-      if (skipEdges && (bounds.edge[2 * d] || bounds.edge[2 * d + 1])) continue;
-      if (!(value[2 * d] < value[2 * d + 1])) {
-        args.fail(4 + 2 * d, fmt::format("{}HI > {}LO", "XYZ"[d], "XYZ"[d]));
-      }
-    }
-  };
   // Numbers first, as given (the units' scale keeps their order), then with EDGE resolved.
-  ordered(bounds.value, true);
+  bounds.requireOrdered(args, bounds.value, true, true);
   const double xy = args.real(9, "XY, the tilt factor (a number)");
   const double xz = args.real(10, "XZ, the tilt factor (a number)");
   const double yz = args.real(11, "YZ, the tilt factor (a number)");
   const RegionOptions o = regionOptions(args, 12);
   const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
   const std::array<double, 6> value = bounds.inMetres(session, args, scale);
-  ordered(value, false);
+  bounds.requireOrdered(args, value, false, true);
   const bool finiteY = std::isfinite(value[2]) && std::isfinite(value[3]);
   const bool finiteZ = std::isfinite(value[4]) && std::isfinite(value[5]);
   if (xy != 0.0 && !finiteY) args.failWith(9, "a non-zero XY tilt needs finite YLO and YHI");

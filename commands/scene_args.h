@@ -175,6 +175,20 @@ struct BlockBounds {
     }
     return metres;
   }
+
+  // Fails unless every LO <= HI (`strict`: LO < HI) in `bounds`, the values as given or in
+  // metres; `skipEdges` passes over the pairs with an EDGE, not yet resolved.
+  void requireOrdered(const Args& args, const std::array<double, 6>& bounds, bool skipEdges,
+                      bool strict) const {
+    for (size_t d = 0; d < 3; ++d) {
+      if (skipEdges && (edge[2 * d] || edge[2 * d + 1])) continue;
+      const double lo = bounds[2 * d], hi = bounds[2 * d + 1];
+      if (strict ? !(lo < hi) : lo > hi) {
+        args.fail(first + 2 * d + 1,
+                  fmt::format("{}HI {} {}LO", "XYZ"[d], strict ? ">" : ">=", "XYZ"[d]));
+      }
+    }
+  }
 };
 
 inline BlockBounds blockBounds(const Args& args, size_t first) {
