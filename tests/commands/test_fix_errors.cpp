@@ -99,6 +99,12 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
       {"", "fix a all nve/sph/stationary 1 2",
        "fix nve/sph/stationary: expected no arguments after nve/sph/stationary, got 2 arguments "
        "(unexpected '1')"},
+      // sph, sph/stationary (LAMMPS's)
+      {"", "fix a all sph 1",
+       "fix sph: expected no arguments after sph, got 1 argument (unexpected '1')"},
+      {"", "fix a all sph/stationary x",
+       "fix sph/stationary: expected no arguments after sph/stationary, got 1 argument "
+       "(unexpected 'x')"},
       // sph/pressure
       {"", "fix a all sph/pressure",
        "fix sph/pressure: expected an equation of state (Tait, relativ, absolut or idealgas), got "

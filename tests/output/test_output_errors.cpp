@@ -216,6 +216,16 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
       {"", "compute p all sph/integrity/atom wendland",
        "compute sph/integrity/atom: expected no arguments after sph/integrity/atom, got 1 "
        "argument (unexpected 'wendland')"},
+      {"", "compute e all sph/e/atom 1",
+       "compute sph/e/atom: expected no arguments after sph/e/atom, got 1 argument "
+       "(unexpected '1')"},
+      {"", "compute k all ke/atom x",
+       "compute ke/atom: expected no arguments after ke/atom, got 1 argument (unexpected 'x')"},
+      {"", "compute k all ke x",
+       "compute ke: expected no arguments after ke, got 1 argument (unexpected 'x')"},
+      {"compute k all ke/atom", "thermo_style custom step c_k",
+       "thermo_style: compute 'k' (c_k) is per-particle; reduce it to one number first "
+       "(compute ID GROUP reduce max c_k)"},
       // uncompute
       {"", "uncompute", "uncompute: expected ID, got 0 arguments"},
       {"", "uncompute nope", "uncompute: expected an existing compute ID, got 'nope'"},
