@@ -59,6 +59,7 @@ const Registry& commandRegistry() {
              commands::pairCoeffEntry,
              // pair styles
              commands::pairSphEntry,
+             commands::pairSphHeatConductionEntry,
              // fix styles
              commands::fixNveSphEntry,
              commands::fixNveSphStationaryEntry,

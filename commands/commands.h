@@ -37,6 +37,7 @@ Entry readRestartEntry();
 Entry restartEntry();
 
 Entry pairSphEntry();
+Entry pairSphHeatConductionEntry();
 
 // scene set-up
 Entry unitsEntry();

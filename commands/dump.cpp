@@ -45,6 +45,7 @@ OutputField parseDumpField(const Session& session, const Args& args, size_t i, b
     }
     return computeOutputField(id);
   }
+  if (const auto scaled = scaledCoordinateField(name)) return *scaled;
   const ParticleFieldInfo* field = findParticleField(name);
   if (!field || (!vectors && field->components != 1)) {
     std::string names;
@@ -53,7 +54,7 @@ OutputField parseDumpField(const Session& session, const Args& args, size_t i, b
       if (!names.empty()) names += ' ';
       names += f.name;
     }
-    args.fail(i, fmt::format("a field ({}) or c_ID", names));
+    args.fail(i, fmt::format("a field ({} xs ys zs) or c_ID", names));
   }
   return particleOutputField(*field);
 }

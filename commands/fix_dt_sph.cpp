@@ -26,10 +26,10 @@ Entry fixDtSphEntry() {
           "adaptive time step",
           "fix ID GROUP dt/sph CFL [max DTMAX]",
           R"help(Sets the time step before every step from the current state:
-  dt = min( CFL h / max(c + |v|),  CFL sqrt(h / max|a|),  0.125 h^2/nu )
+  dt = min( CFL h / max(c + |v|),  CFL sqrt(h / max|a|),  0.125 h^2/nu,  0.125 h^2/D )
 with c the larger of the particle's sound speed and artVisc's CAB (Monaghan 1992), the
-force condition, and the viscous condition of Morris et al. (1997) when laminarVisc is on;
-capped at DTMAX. CFL = 0.2 to 0.3 is usual.
+force condition, the viscous condition of Morris et al. (1997) when laminarVisc is on and
+the conduction condition when heatConduction is on; capped at DTMAX. CFL = 0.2 to 0.3 is usual.
 
 Example:
   fix adapt all dt/sph 0.25 max 1e-4)help",

@@ -12,7 +12,10 @@ namespace {
 std::string pairText(const System& s) {
   if (!s.pair) return "pair style: none\n";
   const PairSphParams& p = *s.pair;
-  std::string out = fmt::format("pair style: sph, kernel {}, h = {} m (support {} m)\n",
+  // A LAMMPS style says what it maps onto.
+  const std::string style =
+      s.pairStyle.empty() || s.pairStyle == "sph" ? "sph" : s.pairStyle + " as sph";
+  std::string out = fmt::format("pair style: {}, kernel {}, h = {} m (support {} m)\n", style,
                                 kernelName(p.kernel), p.h, 2 * p.h);
   for (const std::string& line : p.explainTerms()) out += "  " + line + "\n";
   // The loop a run would take, with the terms the fixes switch on as a run gathers them.

@@ -1,5 +1,5 @@
 // pair_style sph KERNEL H [artVisc ALPHA BETA CAB ETA2] [tensCorr EPSILON [DELTAP]]
-//                [laminarVisc NU]
+//                [laminarVisc NU] [heatConduction D]
 #include <fmt/format.h>
 
 #include "app/session.h"
@@ -55,16 +55,24 @@ PairSphParams parse(const Args& args) {
       params.laminarVisc =
           LaminarViscosity{args.positiveReal(i + 1, "NU after laminarVisc, in m^2/s (> 0)")};
       i += 2;
+    } else if (keyword == "heatConduction") {
+      once(params.heatConduction.has_value());
+      HeatConduction c;
+      c.diffusivity = args.positiveReal(i + 1, "D after heatConduction, in m^2/s (> 0)");
+      params.heatConduction = c;
+      i += 2;
     } else {
-      args.fail(i, "artVisc, tensCorr or laminarVisc");
+      args.fail(i, "artVisc, tensCorr, laminarVisc or heatConduction");
     }
   }
   return params;
 }
 
 void run(Session& session, const Args& args) {
-  args.expectCount(2, 2, -1, "KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...]");
+  args.expectCount(2, 2, -1,
+                   "KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...] [heatConduction D]");
   session.system().pair = parse(args);
+  session.system().pairStyle = "sph";
 }
 }  // namespace
 
@@ -73,7 +81,7 @@ Entry pairSphEntry() {
           "sph",
           "weakly compressible SPH (Monaghan)",
           "pair_style sph KERNEL H [artVisc ALPHA BETA CAB ETA2] [tensCorr EPSILON [DELTAP]] "
-          "[laminarVisc NU]",
+          "[laminarVisc NU] [heatConduction D]",
           R"help(Weakly compressible SPH after Monaghan (1992, 2005): momentum
   dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab + R f_ab^4) grad_a W_ab
 with pressures from an equation of state (fix sph/pressure) and densities from fix
@@ -101,13 +109,20 @@ Keywords (each at most once, in any order):
            EPSILON > 0 (0.2 is usual); DELTAP in m defaults to the lattice's nearest spacing.
   laminarVisc NU
            Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity NU in m^2/s.
+  heatConduction D
+           heat conduction: the internal energy e diffuses, de/dt = D laplacian(e), in the
+           form of Cleary & Monaghan (1999)
+             de_a/dt += sum_b m_b D (rho_a + rho_b)/(rho_a rho_b) (e_a - e_b) F_ab,
+           grad_a W_ab = F_ab x_ab; D > 0 in m^2/s. It conserves the total m e exactly.
+           The integrator then advances e (fix nve/sph, sph, sph/stationary).
 
 A term that is not switched on costs nothing.
 
 Examples:
   pair_style sph wendland 0.001 artVisc 1e-4 0 1484. 1e-8
   pair_style sph cubicspline 0.001 artVisc 1e-4 0 480 1e-8 tensCorr 0.2
-  pair_style sph wendland 2.5e-5 laminarVisc 1e-6)help",
+  pair_style sph wendland 2.5e-5 laminarVisc 1e-6
+  pair_style sph lucy 0.01 heatConduction 1e-4)help",
           run};
 }
 

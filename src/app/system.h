@@ -43,6 +43,7 @@ struct System {
   Groups groups;
 
   std::optional<PairSphParams> pair;
+  std::string pairStyle;  // the style pair_style named, whose pair_coeff reads its coefficients
   // pair_coeff: interacts[I * (ntypes + 1) + J] for types I, J (1-based); empty = none given.
   std::vector<bool> interacts;
 

@@ -116,7 +116,7 @@ void FixNveSph::initialIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
   const double predict = scheme_ == Scheme::Lammps ? 0.5 * dt : dt;
-  const bool continuity = context.config.continuity, energy = context.config.energy;
+  const bool continuity = context.config.continuity, energy = context.config.evolveEnergy;
   if (stationary_ && !continuity && !energy) return;
   withCase(P.dimension(), !stationary_, continuity, energy,
            [&]<int Dim, bool Move, bool Continuity, bool Energy>() {
@@ -127,7 +127,7 @@ void FixNveSph::initialIntegrate(RunContext& context) {
 void FixNveSph::finalIntegrate(RunContext& context) {
   Particles& P = context.system.particles;
   const double dt = context.dt();
-  const bool continuity = context.config.continuity, energy = context.config.energy;
+  const bool continuity = context.config.continuity, energy = context.config.evolveEnergy;
   if (stationary_ && !continuity && !energy) return;
   withCase(P.dimension(), !stationary_, continuity, energy,
            [&]<int Dim, bool Move, bool Continuity, bool Energy>() {

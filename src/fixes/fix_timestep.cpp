@@ -38,7 +38,8 @@ void FixCheckTimestepSph::check(RunContext& context) {
   const double stable = limit.stable(1.0);
   const std::int64_t particle = acoustic ? limit.acousticId : limit.forceId;
   const std::string cause =
-      stable == 0.125 * limit.viscous ? fmt::format("the viscous condition h^2/(8 nu)")
+      stable == 0.125 * limit.viscous      ? std::string("the viscous condition h^2/(8 nu)")
+      : stable == 0.125 * limit.conduction ? std::string("the conduction condition h^2/(8 D)")
       : acoustic ? fmt::format("the acoustic condition at particle {} (c + |v| = {:.6g} m/s)",
                                particle, s.pair->h / limit.acoustic)
                  : fmt::format("the force condition at particle {} (|a| = {:.6g} m/s^2)", particle,

@@ -10,7 +10,7 @@
 namespace sph {
 
 double TimestepLimit::stable(double cfl) const {
-  return std::min({cfl * acoustic, cfl * force, 0.125 * viscous});
+  return std::min({cfl * acoustic, cfl * force, 0.125 * viscous, 0.125 * conduction});
 }
 
 TimestepLimit timestepLimit(const System& system) {
@@ -18,7 +18,7 @@ TimestepLimit timestepLimit(const System& system) {
   const PairSphParams& pair = *system.pair;
   const double cab = pair.artVisc ? pair.artVisc->soundSpeed : 0.0;
   constexpr double inf = std::numeric_limits<double>::infinity();
-  TimestepLimit limit{inf, inf, inf, 0, 0};
+  TimestepLimit limit{inf, inf, inf, inf, 0, 0};
   double maxSignal = 0.0, maxAcceleration = 0.0;
   for (std::size_t i = 0; i < P.owned(); ++i) {
     const double signal = std::max(P.soundSpeed[i], cab) + P.v[i].norm();
@@ -41,6 +41,7 @@ TimestepLimit timestepLimit(const System& system) {
   if (maxSignal > 0.0) limit.acoustic = pair.h / maxSignal;
   if (maxAcceleration > 0.0) limit.force = std::sqrt(pair.h / maxAcceleration);
   if (pair.laminarVisc) limit.viscous = pair.h * pair.h / pair.laminarVisc->nu;
+  if (pair.heatConduction) limit.conduction = pair.h * pair.h / pair.heatConduction->diffusivity;
   return limit;
 }
 

@@ -99,9 +99,27 @@ OutputField computeOutputField(const std::string& computeId) {
   return OutputField{"c_" + computeId, nullptr, computeId};
 }
 
+std::optional<OutputField> scaledCoordinateField(std::string_view name) {
+  static constexpr std::string_view kNames[] = {"xs", "ys", "zs"};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (name == kNames[axis]) {
+      return OutputField{std::string(name),
+                         findParticleField(std::string_view("xyz").substr(axis, 1)), "", axis};
+    }
+  }
+  return std::nullopt;
+}
+
 std::vector<double> outputValues(const System& system, const OutputField& field) {
   const Particles& particles = system.particles;
   const size_t n = particles.owned();
+  if (field.scaledAxis >= 0) {
+    const int axis = field.scaledAxis;
+    const double lo = system.box.lo[axis], length = system.box.hi[axis] - lo;
+    std::vector<double> out(n);
+    for (size_t i = 0; i < n; ++i) out[i] = (particles.x[i][axis] - lo) / length;
+    return out;
+  }
   if (field.field) {
     const int nc = field.field->components;
     std::vector<double> out(n * static_cast<size_t>(nc));

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,12 +38,17 @@ struct OutputField {
   std::string name;  // as written in the file: "velocity", "rho", "c_integrity"
   const ParticleFieldInfo* field = nullptr;  // null for a compute
   std::string computeId;
+  // xs, ys, zs: component `scaledAxis` of x as a fraction of the box, (x - lo)/(hi - lo);
+  // -1 otherwise.
+  int scaledAxis = -1;
   int components() const { return field ? field->components : 1; }
   bool integer() const { return field && field->integer; }
 };
 
 OutputField particleOutputField(const ParticleFieldInfo& field);
 OutputField computeOutputField(const std::string& computeId);
+// The scaled coordinate "xs", "ys" or "zs" (LAMMPS's names), or nullopt for another name.
+std::optional<OutputField> scaledCoordinateField(std::string_view name);
 
 // The values of `field` for every owned particle, components interleaved
 // (size owned() * components()). Throws RunError when a compute no longer exists or gives the

@@ -106,6 +106,9 @@ class Runner {
 
 void Runner::setup() {
   for (const auto& fix : system_.fixes) fix->contribute(config_);
+  if (system_.pair) {
+    config_.evolveEnergy = pairLoopWritesEnergy(*system_.pair, config_, system_.dimension);
+  }
   agreeOnFailure(world(), [&] { checkReadyToRun(system_, config_); });
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
@@ -138,7 +141,7 @@ void Runner::computeForces(RunContext& context) {
 // (agreeOnFailure), so that every rank leaves a failing step at the same point.
 void Runner::step(RunContext& context) {
   const Communicator& comm = world();
-  rollback_.save(system_.particles, config_.energy);
+  rollback_.save(system_.particles, config_.evolveEnergy);
   for (const auto& fix : system_.fixes) {
     agreeOnFailure(comm, [&] { fix->initialIntegrate(context); });
   }
@@ -154,7 +157,7 @@ void Runner::step(RunContext& context) {
                     system_.step, timeBefore, system_.dt));
   }
   // Positions change only in initialIntegrate: check them before they are binned.
-  agreeOnFailure(comm, [&] { checkFinite(system_, config_.energy); });
+  agreeOnFailure(comm, [&] { checkFinite(system_, config_.evolveEnergy); });
   bool lost = false;
   agreeOnFailure(comm, [&] {
     lost = removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
@@ -172,7 +175,7 @@ void Runner::step(RunContext& context) {
     agreeOnFailure(comm, [&] { fix->finalIntegrate(context); });
   }
   agreeOnFailure(comm, [&] {
-    checkFinite(system_, config_.energy);
+    checkFinite(system_, config_.evolveEnergy);
     // The screen's pipe closed or the log's disk is full (seen on rank 0 only): the step
     // stops here, agreed with the finite check at no extra exchange.
     if (context.log.writeFailed()) context.log.checkWrites();

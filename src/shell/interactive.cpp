@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -43,6 +44,21 @@ char** completeLine(const char* text, int start, int /*end*/) {
   return rl_completion_matches(text, nextCandidate);
 }
 
+// Where readline splits the line into words for completion. Expressions break at their
+// operators (v_a/v_b), but a word of name characters keeps its '/': a style (fix
+// sph/density/continuity) or a file path completes as one word.
+char* completionWordBreaks() {
+  static char operators[] = " \t\n\"'(){}*+-/^%,<>=!&|:";
+  static char blanks[] = " \t\n\"'";
+  int start = rl_point;
+  while (start > 0 && !std::isspace(static_cast<unsigned char>(rl_line_buffer[start - 1]))) --start;
+  for (int i = start; i < rl_point; ++i) {
+    const unsigned char c = static_cast<unsigned char>(rl_line_buffer[i]);
+    if (!std::isalnum(c) && c != '_' && c != '.' && c != '/') return operators;
+  }
+  return blanks;
+}
+
 // Ctrl-C at the prompt throws away what was typed and shows a fresh prompt; during a command
 // it asks a run to stop after the current step.
 void clearLineOnInterrupt(int) {
@@ -68,7 +84,7 @@ int runInteractiveShell(Session& session) {
   session.interactive = true;
   rl_readline_name = "sph";
   rl_attempted_completion_function = completeLine;
-  rl_basic_word_break_characters = const_cast<char*>(" \t\n\"'(){}*+-/^%,<>=!&|:");
+  rl_completion_word_break_hook = completionWordBreaks;
   const std::string history = historyPath();
   if (read_history(history.c_str()) != 0) write_history(history.c_str());  // create it
   stifle_history(2000);

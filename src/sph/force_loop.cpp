@@ -51,6 +51,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   PairArrays::Needs needs;
   needs.velocity = reads.velocity, needs.tensile = reads.tensileR;
   needs.soundSpeed = reads.soundSpeed, needs.volume = reads.volume;
+  needs.internalEnergy = reads.internalEnergy;
   PairTermTypes::forEach([&]<typename Term>() { Term::configureArrays(needs, source); });
   // The cluster traversal reads whole windows of ClusterPairs::kClusterSize entries, ending at
   // the last entry at the latest: a scene with fewer particles gets padding entries.
@@ -102,6 +103,10 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
   return fmt::format("{} {}D over {}, {} {}", kernelName(pair.kernel), dimension,
                      indexList ? "the index list" : "cluster pairs",
                      isCompiled(terms) ? "compiled for" : "generic loop (not compiled) for", names);
+}
+
+bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension) {
+  return PairTermTypes::writes(PairTermTypes::active({pair, config, dimension, 0.0})).energy;
 }
 
 void computePairForces(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,

@@ -20,11 +20,12 @@ enum class PairLoopPath { Compiled, Generic };
 //   dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab                                          (continuity)
 //             + 2 δ h c̄_ab Σ_b (ρ_a − ρ_b) F(r) m_b/ρ_b    (δ-SPH, Molteni & Colagrossi 2009)
 //   de_a/dt = Σ_b m_b (P_a/ρ_a² + ½ Π_ab) v_ab·∇_a W_ab                    (Monaghan 1992)
+//             + Σ_b m_b D (ρ_a+ρ_b)/(ρ_a ρ_b) (e_a − e_b) F(r)      (Cleary & Monaghan 1999, 8)
 // Writes f = m a (N), drho and de of owned particles. Specialised at compile time for the
 // dimension, the kernel and each listed combination of terms (pair_loop::kCompiledTerms), with
 // a generic loop for the others; chosen once per call.
 // `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given). Reads x, v,
-// ρ, P, c and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
+// ρ, P, c, e and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
 // run keeps from step to step so that they are allocated once.
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
@@ -44,6 +45,9 @@ void computePairForces(Particles& particles, const NeighborList& neighbors,
 // terms have a compiled loop or take the generic one.
 std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                              bool indexList);
+
+// Whether the scene's pair terms give de/dt, so that e evolves.
+bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension);
 
 // Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`.
 void summationDensity(Particles& particles, const NeighborList& neighbors,

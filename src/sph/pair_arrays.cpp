@@ -51,6 +51,12 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
   } else {
     release(soundSpeed);
   }
+  if (needs.internalEnergy) {
+    if (inPlace) release(e);
+    view.e = inPlace ? P.e.data() : size(e, 0.0);
+  } else {
+    release(e);
+  }
   if (needs.volume) {
     view.volume = size(volume, 0.0);
   } else {
@@ -69,6 +75,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
       rho[k] = r;
       mass[k] = P.mass[i];
       if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
+      if (needs.internalEnergy) e[k] = P.e[i];
     }
     pOverRho2[k] = p * inverseRho2;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;

@@ -17,7 +17,7 @@ struct PairArrays {
     const double* x[3] = {nullptr, nullptr, nullptr};
     const double* v[3] = {nullptr, nullptr, nullptr};
     const double *rho = nullptr, *mass = nullptr, *pOverRho2 = nullptr, *tensileR = nullptr,
-                 *soundSpeed = nullptr, *volume = nullptr;
+                 *soundSpeed = nullptr, *volume = nullptr, *e = nullptr;
     std::int64_t entries = 0;  // readable entries of each array, padding included
   };
   View view;
@@ -27,19 +27,21 @@ struct PairArrays {
   std::vector<double> tensileR;    // Monaghan (2000) R = ε |P|/ρ² where P < 0, else 0
   std::vector<double> soundSpeed;  // c, for δ-SPH's c̄_ab
   std::vector<double> volume;      // m/ρ, for δ-SPH (a division per particle, not per pair)
+  std::vector<double> e;           // specific internal energy, for heat conduction
   // Where the pair loop that applies Newton's third law sums each particle's f/m (per
   // dimension), dρ/dt and de/dt, in sorted order; sized by the loop for the fields it sums.
   std::array<std::vector<double>, 5> reactions;
 
   struct Needs {
     bool velocity = false, tensile = false, soundSpeed = false, volume = false;  // volume: m/ρ
+    bool internalEnergy = false;
     double tensileEpsilon = 0.0;
   };
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
   // entry k from particle (*order)[k], or k without an order. After the particles come
   // `padding` entries of a massless particle far away, so that a loop may read whole vectors
   // past the last particle. Without an order and padding, `view` points at the store's x, v,
-  // ρ, m and c instead of copies (valid until the store changes).
+  // ρ, m, c and e instead of copies (valid until the store changes).
   void pack(const Particles& particles, int dimension, const Needs& needs,
             const std::vector<std::uint32_t>* order = nullptr, size_t padding = 0);
 };

@@ -47,6 +47,8 @@ inline constexpr unsigned kCompiledTerms[] = {
     termBits<ArtificialViscosityTerm, EnergyTerm>,
     // shocks (continuity)
     termBits<ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    // heat conduction in a fixed body (LAMMPS's sph/heatconduction)
+    termBits<HeatConductionTerm>,
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.

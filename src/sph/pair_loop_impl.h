@@ -32,7 +32,8 @@ class PairTerms {
   static constexpr TermReads reads = PairTermTypes::reads(kBits);
   static constexpr TermWrites writes = PairTermTypes::writes(kBits);
   static constexpr bool needVelocity = reads.velocity, tensileR = reads.tensileR,
-                        soundSpeed = reads.soundSpeed, volumes = reads.volume;
+                        soundSpeed = reads.soundSpeed, volumes = reads.volume,
+                        internalEnergy = reads.internalEnergy;
   static constexpr bool byMass = writes.densityByMass, byVolume = writes.densityByVolume,
                         density = writes.density(), energy = writes.energy;
   static constexpr bool z = Dim == 3;
@@ -54,11 +55,12 @@ class PairTerms {
         R(tensileR ? d.A.view.tensileR : nullptr),
         c(soundSpeed ? d.A.view.soundSpeed : nullptr),
         volume(volumes ? d.A.view.volume : nullptr),
+        e(internalEnergy ? d.A.view.e : nullptr),
         terms_(evaluators(d, std::make_index_sequence<PairTermTypes::kCount>{})) {}
 
   // The centre particle's values, read once for all its pairs.
   struct Centre {
-    double x0, x1, x2, v0, v1, v2, rho, pr, R, c, mass, volume;
+    double x0, x1, x2, v0, v1, v2, rho, pr, R, c, mass, volume, e;
   };
   Centre centre(std::int64_t a) const {
     return {x0[a],
@@ -72,7 +74,8 @@ class PairTerms {
             tensileR ? R[a] : 0.0,
             soundSpeed ? c[a] : 0.0,
             mass[a],
-            volumes ? volume[a] : 0.0};
+            volumes ? volume[a] : 0.0,
+            internalEnergy ? e[a] : 0.0};
   }
 
   // One pair's terms before the masses are applied, split so that both particles' shares
@@ -98,6 +101,8 @@ class PairTerms {
     l.rhoA = a.rho, l.rhoB = rho[b], l.prA = a.pr, l.prB = pr[b];
     if constexpr (tensileR) l.RA = a.R, l.RB = R[b];
     if constexpr (soundSpeed) l.cA = a.c, l.cB = c[b];
+    if constexpr (internalEnergy) l.eA = a.e, l.eB = e[b];
+    l.mA = a.mass, l.mB = mass[b];
     l.scalar = l.prA + l.prB;
     std::apply([&](const auto&... term) { (term.scalar(l, kernel), ...); }, terms_);
     const double pressure = l.scalar * l.F;
@@ -280,7 +285,7 @@ class PairTerms {
   Kernel kernel;
   double cut2;
   bool storeDensity, storeEnergy;  // the scene's terms give dρ/dt, de/dt
-  const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume;
+  const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume, *e;
   Evaluators terms_;
 };
 

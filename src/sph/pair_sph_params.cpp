@@ -23,6 +23,7 @@ void forEachTerm(const PairSphParams& p, F&& f) {
   if (p.artVisc) f(*p.artVisc);
   if (p.tensCorr) f(*p.tensCorr);
   if (p.laminarVisc) f(*p.laminarVisc);
+  if (p.heatConduction) f(*p.heatConduction);
 }
 }  // namespace
 
@@ -51,6 +52,18 @@ std::string LaminarViscosity::describe() const {
 
 std::string LaminarViscosity::explain() const {
   return fmt::format("laminarVisc: nu = {} m^2/s", nu);
+}
+
+std::string HeatConduction::describe() const {
+  return lammpsForm ? fmt::format("heatConduction {} (LAMMPS sph/heatconduction: m e diffused)",
+                                  diffusivity)
+                    : fmt::format("heatConduction {}", diffusivity);
+}
+
+std::string HeatConduction::explain() const {
+  return fmt::format("heatConduction: D = {} m^2/s, {}", diffusivity,
+                     lammpsForm ? "LAMMPS's sph/heatconduction form (m e diffused)"
+                                : "e diffused (Cleary & Monaghan 1999)");
 }
 
 std::string PairSphParams::describe() const {

@@ -35,6 +35,17 @@ struct LaminarViscosity {
   std::string explain() const;
 };
 
+// Heat conduction with diffusivity D (m²/s): e diffuses as ∂e/∂t = D ∇²e, in the SPH form of
+// Cleary & Monaghan (1999, J. Comput. Phys. 148:227, eq. 8) with (ρ_a + ρ_b)/(ρ_a ρ_b) in place of
+// 4/(ρ_a + ρ_b). `lammpsForm` is LAMMPS's pair style sph/heatconduction instead, which diffuses
+// each particle's energy m e with the weight 2 m_a m_b/(m_a + m_b): the same for equal masses.
+struct HeatConduction {
+  double diffusivity = 0.0;
+  bool lammpsForm = false;
+  std::string describe() const;
+  std::string explain() const;
+};
+
 // Everything `pair_style sph` says, validated.
 struct PairSphParams {
   KernelKind kernel = KernelKind::Wendland;
@@ -42,6 +53,7 @@ struct PairSphParams {
   std::optional<ArtificialViscosity> artVisc;
   std::optional<TensileCorrection> tensCorr;
   std::optional<LaminarViscosity> laminarVisc;
+  std::optional<HeatConduction> heatConduction;
   // The kernel, h and each term's words: what info, the state description and the run-state
   // digest record, so that a new term is described in one place.
   std::string describe() const;

@@ -9,6 +9,7 @@ namespace sph {
 struct PhysicsConfig {
   bool continuity = false;                 // fix sph/density/continuity: dρ/dt
   bool energy = false;                     // fix sph/pressure idealgas: de/dt with AV heating
+  bool evolveEnergy = false;               // some pair term gives de/dt (set by the run)
   std::optional<double> diffusionDelta;    // fix sph/density/diffusion δ
   bool neighborList = false;               // a fix reads the index list (RunContext::neighbors)
   std::optional<BalanceSchedule> balance;  // fix balance (several MPI ranks)

@@ -24,8 +24,8 @@ TEST_CASE("bad lines give one exact ERROR line each", "[errors]") {
       {"pair_style sph quintic 0.001",
        "ERROR: pair_style sph: expected a kernel (cubicspline, wendland or lucy), got 'quintic'"},
       {"pair_style sph wendland",
-       "ERROR: pair_style sph: expected KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...], "
-       "got 1 argument"},
+       "ERROR: pair_style sph: expected KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...] "
+       "[heatConduction D], got 1 argument"},
       {"pair_style sph wendland 0.001 artVisc 1e-4 0 1484.",
        "ERROR: pair_style sph: expected ETA2 after artVisc, eta^2 in m^2 added to r^2 (> 0, "
        "typically 0.01 H^2), got nothing"},
@@ -42,10 +42,13 @@ TEST_CASE("bad lines give one exact ERROR line each", "[errors]") {
        "'-1e-3'"},
       {"pair_style sph wendland 0.001 laminarVisc",
        "ERROR: pair_style sph: expected NU after laminarVisc, in m^2/s (> 0), got nothing"},
+      {"pair_style sph lucy 0.01 heatConduction 0",
+       "ERROR: pair_style sph: expected D after heatConduction, in m^2/s (> 0), got '0'"},
       {"pair_style sph wendland 0.001 tensCorr 0.2 tensCorr 0.3",
        "ERROR: pair_style sph: tensCorr given twice"},
       {"pair_style sph wendland 0.001 artvisc 1 0 1 1",
-       "ERROR: pair_style sph: expected artVisc, tensCorr or laminarVisc, got 'artvisc'"},
+       "ERROR: pair_style sph: expected artVisc, tensCorr, laminarVisc or heatConduction, got "
+       "'artvisc'"},
       {"variable a-b equal 2",
        "ERROR: variable: expected a variable name of letters, digits and _, got 'a-b'"},
       {"variable a equals 2",

@@ -117,3 +117,16 @@ TEST_CASE("dump custom that cannot write names the dump and the file", "[output]
                                       0) == 0);
   }
 }
+
+TEST_CASE("dump custom writes LAMMPS's scaled coordinates xs ys zs", "[output]") {
+  System s;
+  twoParticles(s);
+  std::vector<OutputField> f = fields({"id"});
+  for (const char* name : {"xs", "ys", "zs"}) f.push_back(*scaledCoordinateField(name));
+  CHECK_FALSE(scaledCoordinateField("x"));
+  const std::string snapshot = dumpCustomSnapshot(s, 1u, f);
+  CHECK(snapshot.substr(snapshot.find("ITEM: ATOMS")) ==
+        "ITEM: ATOMS id xs ys zs\n"
+        "1 0.25 0.25 0.5\n"
+        "2 0.75 0.75 0.5\n");
+}

@@ -27,7 +27,7 @@ Stepped step(bool stationary, FixNveSph::Scheme scheme) {
   Log log;
   NeighborList none;
   RunContext context{s, log, none, PhysicsConfig{}};
-  context.config.continuity = true, context.config.energy = true;
+  context.config.continuity = true, context.config.evolveEnergy = true;
   FixNveSph fix("i", "all", 1u, stationary, scheme);
   fix.initialIntegrate(context);
   Stepped out;

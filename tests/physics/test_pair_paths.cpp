@@ -15,13 +15,15 @@ using namespace sph;
 using namespace sph::pair_loop;
 
 namespace {
-constexpr double kH = 0.0013, kDeltaP = 0.0008, kEta2 = 1.69e-8, kNu = 1e-6, kDelta = 0.1;
+constexpr double kH = 0.0013, kDeltaP = 0.0008, kEta2 = 1.69e-8, kNu = 1e-6, kDelta = 0.1,
+                 kD = 2e-4;
 constexpr double kSentinel = 7.0;  // dρ/dt and de/dt before the loop: kept where a term is off
 constexpr unsigned kArtVisc = termBits<ArtificialViscosityTerm>,
                    kTensCorr = termBits<TensileCorrectionTerm>,
                    kLaminar = termBits<LaminarViscosityTerm>,
                    kContinuity = termBits<ContinuityTerm>, kEnergy = termBits<EnergyTerm>,
-                   kDiffusion = termBits<DensityDiffusionTerm>;
+                   kDiffusion = termBits<DensityDiffusionTerm>,
+                   kHeat = termBits<HeatConductionTerm>;
 
 // The scene's settings for a combination of Term bits.
 void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsConfig& config) {
@@ -31,6 +33,8 @@ void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsCo
   if (terms & kArtVisc) pair.artVisc = ArtificialViscosity{0.1, 0.2, 25.0, kEta2};
   if (terms & kTensCorr) pair.tensCorr = TensileCorrection{0.2, std::nullopt};
   if (terms & kLaminar) pair.laminarVisc = LaminarViscosity{kNu};
+  // LAMMPS's form, which reads the masses too.
+  if (terms & kHeat) pair.heatConduction = HeatConduction{kD, true};
   config = PhysicsConfig{};
   config.continuity = terms & kContinuity;
   config.energy = terms & kEnergy;
@@ -46,6 +50,7 @@ Particles twoParticles(int dimension) {
   P.v[1] = Vec3(-0.2, 0.05, dimension == 3 ? 0.02 : 0.0);
   P.p[0] = 250.0, P.p[1] = -120.0;
   P.soundSpeed[0] = 20.0, P.soundSpeed[1] = 22.0;
+  P.e[0] = 3.0, P.e[1] = 1.25;
   for (size_t i = 0; i < 2; ++i) P.drho[i] = P.de[i] = kSentinel;
   return P;
 }
@@ -56,7 +61,7 @@ struct Expected {
 };
 
 // Particle a = 0's f, dρ/dt and de/dt by hand (Monaghan 1992, 2000; Morris et al. 1997;
-// Molteni & Colagrossi 2009), for the terms that are on.
+// Molteni & Colagrossi 2009; LAMMPS's sph/heatconduction), for the terms that are on.
 Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimension) {
   const Vec3 xab = P.x[0] - P.x[1], vab = P.v[0] - P.v[1];
   const double r2 = xab.squaredNorm(), r = std::sqrt(r2);
@@ -77,15 +82,22 @@ Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimen
   double drho = (terms & kContinuity) ? mb * F * vr : 0.0;
   if (terms & kDiffusion) drho += 2 * kDelta * kH * 21.0 * (ra - rb) * F * mb / rb;
   if (!(terms & (kContinuity | kDiffusion))) drho = kSentinel;
-  const double de = terms & kEnergy ? mb * (P.p[0] / (ra * ra) + 0.5 * Pi) * F * vr : kSentinel;
+  double de = terms & kEnergy ? mb * (P.p[0] / (ra * ra) + 0.5 * Pi) * F * vr : 0.0;
+  if (terms & kHeat) {
+    // LAMMPS: desph_a = 2 m_a m_b/(m_a + m_b) (rho_a + rho_b)/(rho_a rho_b) D (E_a - E_b) wfd.
+    const double dE =
+        2 * ma * mb / (ma + mb) * (ra + rb) / (ra * rb) * kD * (ma * P.e[0] - mb * P.e[1]) * F;
+    de += dE / ma;
+  }
+  if (!(terms & (kEnergy | kHeat))) de = kSentinel;
   return {ma * acceleration, drho, de};
 }
 
 // The combinations to check: every compiled one and some that take the generic loop.
 std::vector<unsigned> combinations() {
   std::vector<unsigned> all(std::begin(kCompiledTerms), std::end(kCompiledTerms));
-  for (unsigned terms :
-       {kAllTerms, kAllTerms - kEnergy, kArtVisc | kTensCorr, kLaminar | kEnergy | kDiffusion}) {
+  for (unsigned terms : {kAllTerms, kAllTerms - kEnergy, kArtVisc | kTensCorr,
+                         kLaminar | kEnergy | kDiffusion, kArtVisc | kEnergy | kHeat}) {
     REQUIRE(!isCompiled(terms));
     all.push_back(terms);
   }
@@ -143,7 +155,10 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
     // A jittered lattice, sorted as a run sorts it, so that the cluster traversal sums in
     // place.
     Particles patch = test::randomPatch(dimension, dimension == 2 ? 40 : 12, kH / 1.3, 3);
-    for (size_t a = 0; a < patch.owned(); ++a) patch.drho[a] = patch.de[a] = kSentinel;
+    for (size_t a = 0; a < patch.owned(); ++a) {
+      patch.drho[a] = patch.de[a] = kSentinel;
+      patch.e[a] = 1.0 + 0.5 * std::sin(3.0 * static_cast<double>(a));
+    }
     NeighborRanges sort;
     sort.build(patch, dimension, 2.2 * kH);
     patch.permuteOwned(sort.order());
@@ -180,7 +195,7 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
           CHECK(worstE < 1e-13);
           // A rate the scene's terms do not give is left as it was, on either path.
           if (!(terms & (kContinuity | kDiffusion))) CHECK(generic.drho[0] == kSentinel);
-          if (!(terms & kEnergy)) CHECK(generic.de[0] == kSentinel);
+          if (!(terms & (kEnergy | kHeat))) CHECK(generic.de[0] == kSentinel);
         }
       }
     }

@@ -254,15 +254,17 @@ TEST_CASE("interactive: TAB completes commands and styles", "[interactive]") {
   });
   SCREEN_INFO(t);
   CHECK(completed);
-  t.type("s");
+  t.type("sph/h");
   t.press("Tab");
   const bool style = t.waitFor([&](const auto& l) {
-    return TmuxSph::lastIn(l) == "sph> pair_style sph" &&
-           t.pane("#{cursor_x}") == std::to_string(std::string("sph> pair_style sph ").size());
+    return TmuxSph::lastIn(l) == "sph> pair_style sph/heatconduction" &&
+           t.pane("#{cursor_x}") ==
+               std::to_string(std::string("sph> pair_style sph/heatconduction ").size());
   });
   CHECK(style);
   // The completed line runs.
-  REQUIRE(t.command("wendland 0.001"));
+  REQUIRE(t.command(""));
+  REQUIRE(t.command("pair_style sph wendland 0.001"));
   REQUIRE(t.command("info pairs"));
   CHECK(t.countLines("pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)") == 1);
 }

@@ -15,11 +15,12 @@ struct EnergyTerm : PairTermBase {
   static constexpr TermWrites kWrites{.energy = true};
   static bool active(const PairTermSource& s) { return s.config.energy; }
 
-  EnergyTerm(const PairTermSource&, bool) {}
+  double on;  // 1, or 0 when off (the energy shares are sums of terms)
+  EnergyTerm(const PairTermSource&, bool active) : on(active ? 1.0 : 0.0) {}
   template <typename Kernel>
   [[gnu::always_inline]] void rates(PairLane& l, const Kernel&) const {
-    const double work = l.F * l.vr;
-    l.energyA = (l.prA + 0.5 * l.Pi) * work, l.energyB = (l.prB + 0.5 * l.Pi) * work;
+    const double work = on * l.F * l.vr;
+    l.energyA += (l.prA + 0.5 * l.Pi) * work, l.energyB += (l.prB + 0.5 * l.Pi) * work;
   }
 };
 

@@ -19,6 +19,8 @@ struct PairLane {
   double rhoA, rhoB, prA, prB;  // ρ and P/ρ² of a and b
   double RA = 0.0, RB = 0.0;    // Monaghan's tensile R
   double cA = 0.0, cB = 0.0;    // sound speeds
+  double eA = 0.0, eB = 0.0;    // specific internal energies
+  double mA, mB;                // masses
   // Added up by the terms, before the masses (see PairTerms::pieces). `scalar` multiplies
   // −F x_ab in the momentum equation (P_a/ρ_a² + P_b/ρ_b² to start with); Pi is the artificial
   // viscosity's Π_ab, which the energy equation reads; s is the rest of the momentum equation.
@@ -32,10 +34,11 @@ struct PairLane {
 
 // The per-particle arrays a term reads beyond x, ρ, P/ρ² and m.
 struct TermReads {
-  bool velocity = false, tensileR = false, soundSpeed = false, volume = false;
+  bool velocity = false, tensileR = false, soundSpeed = false, volume = false,
+       internalEnergy = false;
   constexpr TermReads operator|(const TermReads& o) const {
     return {velocity || o.velocity, tensileR || o.tensileR, soundSpeed || o.soundSpeed,
-            volume || o.volume};
+            volume || o.volume, internalEnergy || o.internalEnergy};
   }
 };
 

@@ -9,6 +9,7 @@
 #include "sph/pair_terms/continuity.h"
 #include "sph/pair_terms/density_diffusion.h"
 #include "sph/pair_terms/energy_equation.h"
+#include "sph/pair_terms/heat_conduction.h"
 #include "sph/pair_terms/laminar_viscosity.h"
 #include "sph/pair_terms/pair_term.h"
 #include "sph/pair_terms/tensile_correction.h"
@@ -53,8 +54,9 @@ struct TermList {
   }
 };
 
-using PairTermTypes = TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm,
-                               ContinuityTerm, EnergyTerm, DensityDiffusionTerm>;
+using PairTermTypes =
+    TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm, ContinuityTerm,
+             EnergyTerm, DensityDiffusionTerm, HeatConductionTerm>;
 
 // The combination of the given terms.
 template <typename... Terms>
