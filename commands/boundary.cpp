@@ -40,7 +40,8 @@ Entry boundaryEntry() {
   f   fixed: the face does not move; a particle leaving the box is lost (an error unless
       thermo_modify lost ignore)
   s   shrink-wrapped: the face follows the outermost particle, re-fitted with the neighbour
-      list
+      list; create_box puts it 1e-4 of the box length outside its bound (as LAMMPS), so that
+      create_atoms fills the lattice points on the bound itself
 In 2D, z must be p. It must come before create_box or read_data. (LAMMPS's mixed forms such
 as fs and m are not supported.)
 

@@ -60,6 +60,11 @@ const Registry& commandRegistry() {
              // pair styles
              commands::pairSphEntry,
              commands::pairSphHeatConductionEntry,
+             commands::pairSphRhosumEntry,
+             commands::pairSphIdealGasEntry,
+             commands::pairSphTaitWaterEntry,
+             commands::pairHybridOverlayEntry,
+             commands::pairHybridEntry,
              // fix styles
              commands::fixNveSphEntry,
              commands::fixNveSphStationaryEntry,

@@ -38,6 +38,11 @@ Entry restartEntry();
 
 Entry pairSphEntry();
 Entry pairSphHeatConductionEntry();
+Entry pairSphRhosumEntry();
+Entry pairSphIdealGasEntry();
+Entry pairSphTaitWaterEntry();
+Entry pairHybridOverlayEntry();
+Entry pairHybridEntry();
 
 // scene set-up
 Entry unitsEntry();

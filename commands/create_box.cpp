@@ -45,6 +45,14 @@ void run(Session& session, const Args& args) {
   }
   s.box.lo = p.lo;
   s.box.hi = p.hi;
+  // A shrink-wrapped face starts 1e-4 of the box length further out, as in LAMMPS (its
+  // Domain::set_initial_box), so that create_atoms fills lattice points on the face itself;
+  // a run then wraps the box round the particles.
+  for (int d = 0; d < s.dimension; ++d) {
+    if (s.box.boundary[d] != BoundaryKind::Shrink) continue;
+    const double margin = 1e-4 * (p.hi[d] - p.lo[d]);
+    s.box.lo[d] -= margin, s.box.hi[d] += margin;
+  }
   s.box.defined = true;
   s.decompose();
   s.ntypes = static_cast<int>(ntypes);

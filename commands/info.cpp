@@ -3,6 +3,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "run/pair_style_fixes.h"
 #include "shell/args.h"
 #include "sph/force_loop.h"
 
@@ -20,6 +21,7 @@ std::string pairText(const System& s) {
   for (const std::string& line : p.explainTerms()) out += "  " + line + "\n";
   // The loop a run would take, with the terms the fixes switch on as a run gathers them.
   PhysicsConfig config;
+  for (const auto& fix : pairStyleFixes(p)) fix->contribute(config);
   for (const auto& fix : s.fixes) fix->contribute(config);
   return out + fmt::format("  pair loop: {}\n",
                            describePairLoop(p, config, s.dimension, !s.allPairsInteract()));

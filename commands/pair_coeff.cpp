@@ -28,13 +28,13 @@ void run(Session& session, const Args& args) {
     args.expectCount(1, 2, 2, "I J");
   }
   const IntRange a = typeRange(args, 1, s.ntypes), b = typeRange(args, 2, s.ntypes);
-  if (coefficients) style->coeff(session, args);
+  const bool interacts = !coefficients || style->coeff(session, args);
   const size_t n = static_cast<size_t>(s.ntypes) + 1;
   if (s.interacts.size() != n * n) s.interacts.assign(n * n, false);
   for (std::int64_t i = a.lo; i <= a.hi; ++i) {
     for (std::int64_t j = b.lo; j <= b.hi; ++j) {
-      s.interacts[static_cast<size_t>(i) * n + static_cast<size_t>(j)] = true;
-      s.interacts[static_cast<size_t>(j) * n + static_cast<size_t>(i)] = true;
+      s.interacts[static_cast<size_t>(i) * n + static_cast<size_t>(j)] = interacts;
+      s.interacts[static_cast<size_t>(j) * n + static_cast<size_t>(i)] = interacts;
     }
   }
 }

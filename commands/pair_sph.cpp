@@ -73,6 +73,7 @@ void run(Session& session, const Args& args) {
                    "KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...] [heatConduction D]");
   session.system().pair = parse(args);
   session.system().pairStyle = "sph";
+  session.system().pairParts.clear();
 }
 }  // namespace
 

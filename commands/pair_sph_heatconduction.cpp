@@ -1,47 +1,37 @@
 // pair_style sph/heatconduction: LAMMPS's SPH heat conduction, mapped onto pair_style sph.
-#include <fmt/format.h>
-
-#include "app/session.h"
 #include "commands/commands.h"
-#include "shell/args.h"
+#include "commands/lammps_pair_styles.h"
 
 namespace sph::commands {
 
 namespace {
-void run(Session& session, const Args& args) {
-  args.expectCount(2, 0, 0, "no arguments (the coefficients go to pair_coeff I J D h)");
-  System& s = session.system();
-  PairSphParams pair;
-  pair.kernel = KernelKind::Lucy;
+void add(PairSphParams& pair, const Args&, size_t) {
   pair.heatConduction = HeatConduction{0.0, true};
-  s.pair = pair;
-  s.pairStyle = "sph/heatconduction";
-  s.interacts.clear();  // the new style's pair_coeff lines come next
 }
 
-// `value`, the coefficient that word i of this pair_coeff gives, must equal what an earlier
-// pair_coeff set (`earlier`, 0 when none has): sph has one kernel and one set of terms.
-void requireSame(const Args& args, size_t i, const char* name, double earlier, double value) {
-  if (earlier != 0.0 && earlier != value) {
-    args.failWith(i, fmt::format("sph keeps one {} for all pairs of types: an earlier pair_coeff "
-                                 "gave {}, this one {}",
-                                 name, earlier, value));
-  }
-}
-
-// pair_coeff I J D h: LAMMPS's diffusion coefficient and kernel support h = 2 H.
-void coeff(Session& session, const Args& args) {
-  args.expectCount(3, 2, 2, "D h after I J (pair_coeff I J D h)");
-  const double D = args.positiveReal(3, "D, the heat diffusion coefficient in m^2/s (> 0)");
-  const double support =
-      args.positiveReal(4, "h, LAMMPS's kernel support (2 H) in m (a positive number)");
-  PairSphParams& pair = *session.system().pair;
-  requireSame(args, 3, "diffusion coefficient D", pair.heatConduction->diffusivity, D);
-  requireSame(args, 4, "kernel support h", 2.0 * pair.h, support);
+// D h: LAMMPS's diffusion coefficient and kernel support h = 2 H.
+void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+  expectCoeffCount(args, first, 2, heatConductionPart());
+  const double D = args.positiveReal(first, "D, the heat diffusion coefficient in m^2/s (> 0)");
+  const double support = lammpsSupport(pair, args, first + 1);
+  requireSameCoefficient(args, first, "diffusion coefficient D", pair.heatConduction->diffusivity,
+                         D);
   pair.heatConduction->diffusivity = D;
   pair.h = 0.5 * support;
 }
+
+void run(Session& session, const Args& args) {
+  runLammpsPart(session, args, heatConductionPart());
+}
+bool coeff(Session& session, const Args& args) {
+  return coeffLammpsPart(session, args, heatConductionPart());
+}
 }  // namespace
+
+const LammpsPairPart& heatConductionPart() {
+  static const LammpsPairPart part{"sph/heatconduction", "", "D h", add, coefficients};
+  return part;
+}
 
 Entry pairSphHeatConductionEntry() {
   return {EntryKind::PairStyle,

@@ -26,8 +26,9 @@ struct Entry {
   std::string help;     // long help: every argument and keyword, and an example
   void (*run)(Session& session, const Args& args) = nullptr;
   // A pair style's pair_coeff: reads the words after I J into the pair style (LAMMPS's styles,
-  // which take their coefficients there); nullptr for a style that takes none.
-  void (*coeff)(Session& session, const Args& args) = nullptr;
+  // which take their coefficients there) and returns whether the types interact (not after
+  // LAMMPS's `none`); nullptr for a style that takes none.
+  bool (*coeff)(Session& session, const Args& args) = nullptr;
 };
 
 // The one list of commands and styles.

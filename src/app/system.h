@@ -44,6 +44,13 @@ struct System {
 
   std::optional<PairSphParams> pair;
   std::string pairStyle;  // the style pair_style named, whose pair_coeff reads its coefficients
+  // LAMMPS's SPH styles in the pair style (one, or those of hybrid/overlay), each with whether a
+  // pair_coeff has given its coefficients yet.
+  struct PairStylePart {
+    std::string name;
+    bool coefficients = false;
+  };
+  std::vector<PairStylePart> pairParts;
   // pair_coeff: interacts[I * (ntypes + 1) + J] for types I, J (1-based); empty = none given.
   std::vector<bool> interacts;
 

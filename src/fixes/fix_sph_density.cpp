@@ -12,8 +12,15 @@ void FixSphDensityContinuity::contribute(PhysicsConfig& config) const {
 }
 
 std::string FixSphDensityKernelSum::describe() const {
-  return kind_ == Kind::Summation ? fmt::format("sph/density/summation every {}", every_)
-                                  : fmt::format("sph/density/corr shepard every {}", every_);
+  switch (kind_) {
+    case Kind::Summation:
+      break;
+    case Kind::Shepard:
+      return fmt::format("sph/density/corr shepard every {}", every_);
+    case Kind::LammpsQuadric:
+      return fmt::format("sph/density/summation quadric every {}", every_);
+  }
+  return fmt::format("sph/density/summation every {}", every_);
 }
 
 void FixSphDensityKernelSum::contribute(PhysicsConfig& config) const {
@@ -23,8 +30,9 @@ void FixSphDensityKernelSum::contribute(PhysicsConfig& config) const {
 void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   if (context.system.step % every_ != 0) return;
   Particles& P = context.system.particles;
-  if (kind_ == Kind::Summation) {
-    summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
+  if (kind_ != Kind::Shepard) {
+    summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit(),
+                     kind_ == Kind::LammpsQuadric);
   } else {
     shepardDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
   }

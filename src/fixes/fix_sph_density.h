@@ -15,13 +15,14 @@ class FixSphDensityContinuity : public Fix {
 
 // fix sph/density/summation [every N]: ρ_a = Σ_b m_b W_ab every N steps (N = 1 default).
 // fix sph/density/corr shepard every N: the Shepard filter ρ_a = Σ m_b W / Σ (m_b/ρ_b) W.
+// LammpsQuadric: the summation of LAMMPS's sph/rhosum, with its quadric kernel.
 class FixSphDensityKernelSum : public Fix {
  public:
-  enum class Kind { Summation, Shepard };
+  enum class Kind { Summation, Shepard, LammpsQuadric };
   FixSphDensityKernelSum(std::string id, std::string group, std::uint32_t bit, Kind kind, int every)
       : Fix(std::move(id), std::move(group), bit), kind_(kind), every_(every) {}
   std::string style() const override {
-    return kind_ == Kind::Summation ? "sph/density/summation" : "sph/density/corr";
+    return kind_ == Kind::Shepard ? "sph/density/corr" : "sph/density/summation";
   }
   std::string describe() const override;
   void contribute(PhysicsConfig& config) const override;

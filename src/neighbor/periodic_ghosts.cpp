@@ -30,12 +30,17 @@ void createPeriodicGhosts(Particles& particles, const Box& box, int dimension, d
           ghost ? particles.ghostSource[i - particles.owned()] : static_cast<std::uint32_t>(i);
       const Vec3 base = ghost ? particles.ghostShift[i - particles.owned()] : Vec3::Zero();
       const double x = particles.x[i][d];
-      Vec3 shift = base;
-      if (x < box.lo[d] + cutoff) {
-        shift[d] += length[d];
+      // Every image within the cutoff of the box: one on one side unless the cutoff exceeds
+      // half the box (LAMMPS allows that: a particle then meets several images of another).
+      // Written as lo + cutoff - (k - 1) L so that k = 1 is exactly x < lo + cutoff.
+      for (int k = 1; x < box.lo[d] + cutoff - (k - 1) * length[d]; ++k) {
+        Vec3 shift = base;
+        shift[d] += k * length[d];
         particles.addGhost(source, shift);
-      } else if (x >= box.hi[d] - cutoff) {
-        shift[d] -= length[d];
+      }
+      for (int k = 1; x >= box.hi[d] - cutoff + (k - 1) * length[d]; ++k) {
+        Vec3 shift = base;
+        shift[d] -= k * length[d];
         particles.addGhost(source, shift);
       }
     }

@@ -17,6 +17,7 @@
 #include "parallel/domain_exchange.h"
 #include "parallel/run_agreement.h"
 #include "run/neighbor_manager.h"
+#include "run/pair_style_fixes.h"
 #include "run/run_checks.h"
 #include "run/run_context.h"
 #include "run/step_rollback.h"
@@ -95,6 +96,9 @@ class Runner {
   System& system_;
   NeighborManager neighbors_;
   PhysicsConfig config_;
+  // What the pair style computes besides forces (pair_style_fixes.h), then the script's fixes.
+  std::vector<std::unique_ptr<Fix>> pairStyleFixes_;
+  std::vector<Fix*> fixes_;
   PairArrays pairArrays_;
   StepRollback rollback_;
   double deltaP_ = 0.0;
@@ -105,7 +109,11 @@ class Runner {
 };
 
 void Runner::setup() {
-  for (const auto& fix : system_.fixes) fix->contribute(config_);
+  pairStyleFixes_.clear(), fixes_.clear();
+  if (system_.pair) pairStyleFixes_ = pairStyleFixes(*system_.pair);
+  for (const auto& fix : pairStyleFixes_) fixes_.push_back(fix.get());
+  for (const auto& fix : system_.fixes) fixes_.push_back(fix.get());
+  for (Fix* fix : fixes_) fix->contribute(config_);
   if (system_.pair) {
     config_.evolveEnergy = pairLoopWritesEnergy(*system_.pair, config_, system_.dimension);
   }
@@ -124,8 +132,8 @@ void Runner::setup() {
 void Runner::computeForces(RunContext& context) {
   Particles& P = system_.particles;
   const Communicator& comm = world();
-  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
-  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->preForce(context); });
+  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
+  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->preForce(context); });
   P.refreshGhosts();
   if (neighbors_.pairsUseList()) {
     computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
@@ -134,7 +142,7 @@ void Runner::computeForces(RunContext& context) {
     computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
                       pairArrays_);
   }
-  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->postForce(context); });
+  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->postForce(context); });
 }
 
 // On several MPI ranks each check and fix hook that may fail in one subdomain is agreed on
@@ -142,7 +150,7 @@ void Runner::computeForces(RunContext& context) {
 void Runner::step(RunContext& context) {
   const Communicator& comm = world();
   rollback_.save(system_.particles, config_.evolveEnergy);
-  for (const auto& fix : system_.fixes) {
+  for (Fix* fix : fixes_) {
     agreeOnFailure(comm, [&] { fix->initialIntegrate(context); });
   }
   const double timeBefore = system_.time;
@@ -171,7 +179,7 @@ void Runner::step(RunContext& context) {
     rollback_.permute(neighbors_.lastPermutation());
   }
   computeForces(context);
-  for (const auto& fix : system_.fixes) {
+  for (Fix* fix : fixes_) {
     agreeOnFailure(comm, [&] { fix->finalIntegrate(context); });
   }
   agreeOnFailure(comm, [&] {
@@ -180,7 +188,7 @@ void Runner::step(RunContext& context) {
     // stops here, agreed with the finite check at no extra exchange.
     if (context.log.writeFailed()) context.log.checkWrites();
   });
-  for (const auto& fix : system_.fixes) agreeOnFailure(comm, [&] { fix->endOfStep(context); });
+  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->endOfStep(context); });
 }
 
 void Runner::writeDumps(bool runStart) {
@@ -255,7 +263,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   // corrected state at the end of the last step they would differ, so a run that continues
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
   if (!continuation_) computeForces(context);
-  for (const auto& fix : system_.fixes) fix->setup(context);
+  for (Fix* fix : fixes_) fix->setup(context);
   Log& log = session_.log();
   ExpressionHost& host = session_.expressionHost();
   if (firstChunk) {

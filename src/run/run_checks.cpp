@@ -29,6 +29,12 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
     fail("no particles; use create_atoms or read_data first");
   if (!system.pair) fail("no pair style; use pair_style sph ... first");
   if (system.interacts.empty()) fail("no pair coefficients; use pair_coeff * * after pair_style");
+  for (const auto& part : system.pairParts) {
+    if (!part.coefficients) {
+      fail(fmt::format("pair_style {} has no pair_coeff for {} yet (help pair_style {})",
+                       system.pairStyle, part.name, part.name));
+    }
+  }
   const PairSphParams& pair = *system.pair;
   if (pair.tensCorr && !pair.tensCorr->deltaP && !system.lattice) {
     fail("tensCorr needs DELTAP (pair_style sph ... tensCorr EPSILON DELTAP) or a lattice");
@@ -49,10 +55,12 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
   }
   const double cutoff = listCutoff(system);
   for (int d = 0; d < system.dimension; ++d) {
-    if (system.box.periodic(d) && cutoff >= 0.5 * system.box.length()[d]) {
-      fail(
-          fmt::format("the periodic box is {} m in {}, less than twice the cutoff 2h + skin = {} m",
-                      system.box.length()[d], "xyz"[d], cutoff));
+    // One rank makes every image a particle meets (periodic_ghosts.h); the halo exchange of
+    // several ranks sends one.
+    if (world().parallel() && system.box.periodic(d) && cutoff >= 0.5 * system.box.length()[d]) {
+      fail(fmt::format("the periodic box is {} m in {}, less than twice the cutoff 2h + skin = {} "
+                       "m, which needs one MPI rank",
+                       system.box.length()[d], "xyz"[d], cutoff));
     }
   }
 }

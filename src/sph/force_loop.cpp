@@ -128,7 +128,15 @@ void computePairForces(Particles& P, const NeighborList& list, const PairSphPara
 }
 
 void summationDensity(Particles& P, const NeighborList& list, const PairSphParams& pair,
-                      int dimension, std::uint32_t groupBit) {
+                      int dimension, std::uint32_t groupBit, bool quadricKernel) {
+  if (quadricKernel) {
+    if (dimension == 2) {
+      kernelSumDensity<QuadricKernel<2>, false>(P, list, pair.h, groupBit);
+    } else {
+      kernelSumDensity<QuadricKernel<3>, false>(P, list, pair.h, groupBit);
+    }
+    return;
+  }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     kernelSumDensity<std::decay_t<decltype(kernel)>, false>(P, list, pair.h, groupBit);
   });

@@ -49,9 +49,11 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
 // Whether the scene's pair terms give de/dt, so that e evolves.
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension);
 
-// Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`.
+// Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`,
+// with the pair style's kernel or LAMMPS sph/rhosum's quadric one (QuadricKernel).
 void summationDensity(Particles& particles, const NeighborList& neighbors,
-                      const PairSphParams& pair, int dimension, std::uint32_t groupBit);
+                      const PairSphParams& pair, int dimension, std::uint32_t groupBit,
+                      bool quadricKernel = false);
 
 // Shepard filter ρ_a = Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab (self included).
 void shepardDensity(Particles& particles, const NeighborList& neighbors, const PairSphParams& pair,

@@ -95,6 +95,25 @@ struct LucyKernel {
   }
 };
 
+// The quadric kernel of LAMMPS's sph/rhosum, for its summation density only: support s = 2h,
+// q = r/s, W = σ/s^d (1 − q²)⁴ for q < 1, σ = 1/∫(1 − q²)⁴ dV over the unit ball: 5/π in 2D,
+// 2.1541870227086614782 in 3D (LAMMPS's constants).
+template <int Dim>
+struct QuadricKernel {
+  static constexpr int dimension = Dim;
+  double h, invSupport2, norm;
+  explicit QuadricKernel(double smoothing)
+      : h(smoothing),
+        invSupport2(0.25 / (smoothing * smoothing)),
+        norm((Dim == 2 ? 5.0 / std::numbers::pi : 2.1541870227086614782) /
+             std::pow(2.0 * smoothing, Dim)) {}
+  double support() const { return 2.0 * h; }
+  double W(double r) const {
+    const double t = 1.0 - r * r * invSupport2;
+    return t > 0.0 ? norm * t * t * t * t : 0.0;
+  }
+};
+
 // Calls f(kernel) with the concrete kernel for (kind, dimension): the one place a run picks
 // its kernel type, so every loop after it is specialised at compile time.
 template <typename F>

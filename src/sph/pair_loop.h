@@ -49,6 +49,8 @@ inline constexpr unsigned kCompiledTerms[] = {
     termBits<ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
     // heat conduction in a fixed body (LAMMPS's sph/heatconduction)
     termBits<HeatConductionTerm>,
+    // LAMMPS's sph/idealgas
+    termBits<LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.

@@ -24,16 +24,46 @@ void forEachTerm(const PairSphParams& p, F&& f) {
   if (p.tensCorr) f(*p.tensCorr);
   if (p.laminarVisc) f(*p.laminarVisc);
   if (p.heatConduction) f(*p.heatConduction);
+  if (p.lammps && !p.lammps->empty()) f(*p.lammps);
 }
 }  // namespace
 
 std::string ArtificialViscosity::describe() const {
+  if (localSoundSpeed) return fmt::format("artVisc {} {} (c_a + c_b)/2 {}", alpha, beta, eta2);
   return fmt::format("artVisc {} {} {} {}", alpha, beta, soundSpeed, eta2);
 }
 
 std::string ArtificialViscosity::explain() const {
-  return fmt::format("artVisc: alpha = {}, beta = {}, c_ab = {} m/s, eta^2 = {} m^2", alpha, beta,
-                     soundSpeed, eta2);
+  return fmt::format("artVisc: alpha = {}, beta = {}, c_ab = {}, eta^2 = {} m^2", alpha, beta,
+                     localSoundSpeed ? std::string("(c_a + c_b)/2 of the particles")
+                                     : fmt::format("{} m/s", soundSpeed),
+                     eta2);
+}
+
+namespace {
+std::string eosWords(const EosParams& eos) {
+  if (eos.kind == EosKind::IdealGas) return fmt::format("idealgas gamma {}", eos.gamma);
+  return fmt::format("Tait B {} rho0 {} gamma {}", eos.B, eos.rho0, eos.gamma);
+}
+
+// The extras as words, joined by `separator`.
+std::string extrasWords(const LammpsPairExtras& x, const char* separator) {
+  std::string out;
+  const auto add = [&](const std::string& word) { out += (out.empty() ? "" : separator) + word; };
+  if (x.eos) add("pressure " + eosWords(*x.eos));
+  if (x.continuity) add("continuity");
+  if (x.averagedEnergy) add("averaged energy");
+  if (x.summationEvery) add(fmt::format("quadric summation density every {}", *x.summationEvery));
+  return out;
+}
+}  // namespace
+
+std::string LammpsPairExtras::describe() const {
+  return "lammps " + extrasWords(*this, " ");
+}
+
+std::string LammpsPairExtras::explain() const {
+  return "LAMMPS's pair styles also compute: " + extrasWords(*this, ", ");
 }
 
 std::string TensileCorrection::describe() const {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "sph/equation_of_state.h"
+
 namespace sph {
 
 enum class KernelKind { CubicSpline, Wendland, Lucy };
@@ -16,6 +18,9 @@ struct ArtificialViscosity {
   double beta = 0.0;
   double soundSpeed = 0.0;  // c_ab
   double eta2 = 0.0;
+  // c̄ = (c_a + c_b)/2 from the particles' sound speeds instead of soundSpeed (LAMMPS's
+  // sph/idealgas).
+  bool localSoundSpeed = false;
   std::string describe() const;  // the pair_style words, every number exact
   std::string explain() const;   // named values with units, for info
 };
@@ -46,6 +51,20 @@ struct HeatConduction {
   std::string explain() const;
 };
 
+// What a LAMMPS SPH pair style computes in its own pair loop besides the forces
+// (sph/idealgas, sph/taitwater, sph/rhosum, alone or in hybrid/overlay). sph computes each as
+// its fix would, for all particles (run/pair_style_fixes.h), so that the pair loop is sph's.
+struct LammpsPairExtras {
+  std::optional<EosParams> eos;  // P and c before the forces, as fix sph/pressure
+  bool continuity = false;       // dρ/dt, which LAMMPS's fix sph integrates
+  bool averagedEnergy = false;   // de/dt in LAMMPS's average form (pair_terms/energy_equation.h)
+  // sph/rhosum N: ρ = Σ_b m_b W_ab every N steps, with LAMMPS's quadric kernel
+  std::optional<int> summationEvery;
+  bool empty() const { return !eos && !continuity && !averagedEnergy && !summationEvery; }
+  std::string describe() const;
+  std::string explain() const;
+};
+
 // Everything `pair_style sph` says, validated.
 struct PairSphParams {
   KernelKind kernel = KernelKind::Wendland;
@@ -54,6 +73,7 @@ struct PairSphParams {
   std::optional<TensileCorrection> tensCorr;
   std::optional<LaminarViscosity> laminarVisc;
   std::optional<HeatConduction> heatConduction;
+  std::optional<LammpsPairExtras> lammps;  // set by LAMMPS's pair styles only
   // The kernel, h and each term's words: what info, the state description and the run-state
   // digest record, so that a new term is described in one place.
   std::string describe() const;

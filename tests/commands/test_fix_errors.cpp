@@ -481,24 +481,25 @@ TEST_CASE("run checks the scene before the first step", "[fixes]") {
     REQUIRE_FALSE(t.run("fix rho all sph/density/continuity\nthermo 0\nrun 1\n"));
     CHECK(t.session().system().step == 1);
   }
-  SECTION("a periodic box smaller than twice the cutoff") {
-    for (const auto& [hi, expected] : std::vector<std::pair<Vec3, std::string>>{
-             {Vec3(1.5, 4, 1),
-              "the periodic box is 1.5 m in x, less than twice the cutoff 2h + skin = 1 m"},
-             {Vec3(4, 2, 1),
-              "the periodic box is 2 m in y, less than twice the cutoff 2h + skin = 1 m"},
-         }) {
-      INFO(expected);
+  SECTION("a periodic box smaller than twice the cutoff meets several images, as in LAMMPS") {
+    // The same lattice in periodic boxes 1.5 m and 3 m wide, with a cutoff of 1 m: each
+    // particle's summation density counts the images it meets, so both boxes give the same.
+    std::vector<double> densities;
+    for (double width : {1.5, 3.0}) {
       TestSession t;
       System& s = t.session().system();
-      test::makeBox(s, 2, Vec3::Zero(), hi, BoundaryKind::Periodic);
-      test::fillLattice(s, Vec3::Zero(), Vec3(1, 1, 0), 0.25, 1000.0);
-      REQUIRE_FALSE(t.run("pair_style sph wendland 0.25\nneighbor 0.5 bin\nfix nve all nve/sph\n"));
-      checkRunFails(t, expected);
-      // With a smaller skin (cutoff 0.75 m < half of 1.5 m... and of 2 m) it runs.
-      REQUIRE_FALSE(t.run("neighbor 0.2 bin\nthermo 0\nrun 1\n"));
+      test::makeBox(s, 2, Vec3::Zero(), Vec3(width, 4, 1), BoundaryKind::Periodic);
+      test::fillLattice(s, Vec3::Zero(), Vec3(width, 4, 0), 0.25, 1000.0);
+      REQUIRE_FALSE(
+          t.run("pair_style sph wendland 0.25\nneighbor 0.5 bin\nfix nve all nve/sph\n"
+                "fix rho all sph/density/summation\nthermo 0\nrun 1\n"));
       CHECK(s.step == 1);
+      densities.push_back(s.particles.rho[0]);
+      for (size_t i = 0; i < s.particles.owned(); ++i) {
+        CHECK(s.particles.rho[i] == Approx(s.particles.rho[0]).epsilon(1e-12));
+      }
     }
+    CHECK(densities[0] == Approx(densities[1]).epsilon(1e-12));
   }
 }
 

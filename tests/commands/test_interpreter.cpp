@@ -170,11 +170,9 @@ TEST_CASE("help explains commands and styles", "[interpreter]") {
   const std::string text = t.output();
   CHECK(text.find("usage: pair_style STYLE ARGS...") != std::string::npos);
   CHECK(text.find("sph                    weakly compressible SPH") != std::string::npos);
-  // pair_style has one style: its whole help is included.
-  for (const char* keyword : {"artVisc", "tensCorr", "laminarVisc", "ETA2", "DELTAP", "NU"}) {
-    INFO(keyword);
-    CHECK(text.find(keyword) != std::string::npos);
-  }
+  // Its styles, each with its summary: sph's own and LAMMPS's.
+  CHECK(text.find("sph/idealgas           LAMMPS's SPH ideal gas") != std::string::npos);
+  CHECK(text.find("hybrid/overlay         LAMMPS's SPH pair styles together") != std::string::npos);
   REQUIRE_FALSE(t.run("help sph\n"));
   const std::string sph = t.output();
   for (const char* keyword : {"artVisc", "tensCorr", "laminarVisc", "ETA2", "DELTAP", "NU",

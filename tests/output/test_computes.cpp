@@ -15,6 +15,13 @@
 using namespace sph;
 
 namespace {
+// A pair style with no optional terms.
+PairSphParams pairOf(KernelKind kernel, double h) {
+  PairSphParams pair;
+  pair.kernel = kernel, pair.h = h;
+  return pair;
+}
+
 // Four particles; the first and third are in group bit 2.
 void fourParticles(System& s) {
   test::addParticle(s, {1, 1, Vec3(1, 2, 3), Vec3(-1, 0.5, 0), Vec3(2, 0, 0), 1.0, 1000, 5, 1});
@@ -148,7 +155,7 @@ TEST_CASE("sph/integrity/atom is 1 in the bulk of a lattice, both kernels", "[ou
       System s;
       const double dx = 0.001;
       squareLattice(s, 24, 40, dx, false);  // fully periodic: every particle is bulk
-      s.pair = PairSphParams{kernel, ratio * dx, {}, {}, {}, {}};
+      s.pair = pairOf(kernel, ratio * dx);
       const auto values = integrity(s);
       REQUIRE(values.size() == 24u * 40u);
       for (double v : values) CHECK(v == Approx(1.0).margin(1e-2));
@@ -168,7 +175,7 @@ TEST_CASE("sph/integrity/atom is about 0.5 at a flat free surface, both kernels"
     {
       System s;
       squareLattice(s, nx, ny, dx, true);
-      s.pair = PairSphParams{kernel, 4.0 * dx, {}, {}, {}, {}};
+      s.pair = pairOf(kernel, 4.0 * dx);
       const auto values = integrity(s);
       for (int i = 0; i < nx; ++i) {
         CHECK(values[static_cast<size_t>((ny - 1) * nx + i)] == Approx(0.5).margin(0.1));
@@ -182,7 +189,7 @@ TEST_CASE("sph/integrity/atom is about 0.5 at a flat free surface, both kernels"
       System s;
       squareLattice(s, nx, ny, dx, true);
       const double h = 1.5 * dx;
-      s.pair = PairSphParams{kernel, h, {}, {}, {}, {}};
+      s.pair = pairOf(kernel, h);
       const auto values = integrity(s);
       double row = 0.0;
       for (int i = -10; i <= 10; ++i) row += dx * dx * kernelValue(kernel, 2, h, std::abs(i) * dx);
@@ -201,7 +208,7 @@ TEST_CASE("sph/integrity/atom: a lone particle sees only itself, groups give 0",
   test::addParticle(s, {1, 1, Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), 2.0, 1000});
   test::addParticle(s, {2, 1, Vec3(1, 0, 0), Vec3::Zero(), Vec3::Zero(), 3.0, 1000});
   s.particles.groupMask[1] |= 2u;
-  s.pair = PairSphParams{KernelKind::CubicSpline, 0.01, {}, {}, {}, {}};
+  s.pair = pairOf(KernelKind::CubicSpline, 0.01);
   const double w0 = CubicSplineKernel<2>(0.01).W(0.0);
   auto values = integrity(s);
   CHECK(values[0] == Approx(2.0 / 1000 * w0));

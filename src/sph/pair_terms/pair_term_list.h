@@ -56,7 +56,7 @@ struct TermList {
 
 using PairTermTypes =
     TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm, ContinuityTerm,
-             EnergyTerm, DensityDiffusionTerm, HeatConductionTerm>;
+             EnergyTerm, DensityDiffusionTerm, HeatConductionTerm, LocalArtificialViscosityTerm>;
 
 // The combination of the given terms.
 template <typename... Terms>

@@ -1,0 +1,173 @@
+#pragma once
+// What LAMMPS's SPH pair styles share as sph maps them onto pair_style sph: each style is a
+// part (LammpsPairPart) that adds its terms to the mapped PairSphParams and reads its
+// pair_coeff words; alone (pair_style sph/idealgas) or in hybrid/overlay. The part's file
+// (pair_sph_*.cpp) defines it next to the style's entry.
+#include <fmt/format.h>
+
+#include <string>
+#include <vector>
+
+#include "app/session.h"
+#include "shell/args.h"
+#include "sph/pair_sph_params.h"
+
+namespace sph::commands {
+
+struct LammpsPairPart {
+  const char* name;        // as pair_style names it: "sph/rhosum"
+  const char* words;       // its pair_style words after the name ("" or "N")
+  const char* coeffWords;  // its pair_coeff words after I J (and the name in hybrid): "D h"
+  // Adds the part from its pair_style words args[first], args[first + 1], ...
+  void (*add)(PairSphParams& pair, const Args& args, size_t first);
+  // Reads its pair_coeff words from args[first]; changes `pair` only when all are valid.
+  void (*coeff)(PairSphParams& pair, const Args& args, size_t first);
+};
+
+const LammpsPairPart& rhosumPart();
+const LammpsPairPart& idealGasPart();
+const LammpsPairPart& taitWaterPart();
+const LammpsPairPart& heatConductionPart();
+// Every part, for hybrid/overlay.
+inline std::vector<const LammpsPairPart*> lammpsPairParts() {
+  return {&rhosumPart(), &idealGasPart(), &taitWaterPart(), &heatConductionPart()};
+}
+
+// The pair style before any part: Lucy's kernel, H from the first pair_coeff.
+inline PairSphParams lammpsPairBase() {
+  PairSphParams pair;
+  pair.kernel = KernelKind::Lucy;
+  pair.lammps = LammpsPairExtras{};
+  return pair;
+}
+
+// Makes `pair` the scene's pair style under the name `style`, with these parts; their
+// pair_coeff lines come next.
+inline void selectLammpsPairStyle(System& s, const PairSphParams& pair, std::string style,
+                                  const std::vector<const LammpsPairPart*>& parts) {
+  s.pair = pair;
+  s.pairStyle = std::move(style);
+  s.pairParts.clear();
+  for (const LammpsPairPart* part : parts) s.pairParts.push_back({part->name, false});
+  s.interacts.clear();
+}
+
+// `value`, the coefficient that word i gives, must equal what an earlier pair_coeff set
+// (`earlier`, 0 when none has): sph has one kernel and one set of terms for all type pairs.
+inline void requireSameCoefficient(const Args& args, size_t i, const char* name, double earlier,
+                                   double value) {
+  if (earlier != 0.0 && earlier != value) {
+    args.failWith(i, fmt::format("sph keeps one {} for all pairs of types: an earlier pair_coeff "
+                                 "gave {}, this one {}",
+                                 name, earlier, value));
+  }
+}
+
+// Word i is LAMMPS's h, the kernel's support (2 H): the same for every part and pair_coeff.
+inline double lammpsSupport(const PairSphParams& pair, const Args& args, size_t i) {
+  const double support =
+      args.positiveReal(i, "h, LAMMPS's kernel support (2 H) in m (a positive number)");
+  requireSameCoefficient(args, i, "kernel support h", 2.0 * pair.h, support);
+  return support;
+}
+
+// pair_style PART WORDS: the part alone.
+inline void runLammpsPart(Session& session, const Args& args, const LammpsPairPart& part) {
+  const size_t words = std::string(part.words).empty() ? 0 : 1;
+  args.expectCount(2, words, static_cast<long>(words),
+                   words ? fmt::format("{} (then pair_coeff I J {})", part.words, part.coeffWords)
+                         : fmt::format("no arguments (the coefficients go to pair_coeff I J {})",
+                                       part.coeffWords));
+  PairSphParams pair = lammpsPairBase();
+  part.add(pair, args, 2);
+  selectLammpsPairStyle(session.system(), pair, part.name, {&part});
+}
+
+// pair_coeff I J COEFFICIENTS for the part alone.
+inline bool coeffLammpsPart(Session& session, const Args& args, const LammpsPairPart& part) {
+  System& s = session.system();
+  PairSphParams pair = *s.pair;
+  part.coeff(pair, args, 3);
+  s.pair = pair;
+  s.pairParts.front().coefficients = true;
+  return true;
+}
+
+// The words from `first` to the end must be `count` of them, for `part`'s pair_coeff.
+inline void expectCoeffCount(const Args& args, size_t first, size_t count,
+                             const LammpsPairPart& part) {
+  args.expectCount(
+      first, count, static_cast<long>(count),
+      fmt::format("{} after I J{} (pair_coeff I J {}{})", part.coeffWords,
+                  first > 3 ? fmt::format(" {}", part.name) : std::string(),
+                  first > 3 ? fmt::format("{} ", part.name) : std::string(), part.coeffWords));
+}
+
+inline const LammpsPairPart* findLammpsPart(std::string_view name) {
+  for (const LammpsPairPart* part : lammpsPairParts()) {
+    if (name == part->name) return part;
+  }
+  return nullptr;
+}
+
+inline std::string lammpsPartNames() {
+  std::string names;
+  for (const LammpsPairPart* part : lammpsPairParts()) {
+    names += (names.empty() ? "" : ", ") + std::string(part->name);
+  }
+  return names;
+}
+
+// pair_style hybrid/overlay or hybrid: the parts named from word 2 on, each with its own
+// words, added to one pair style (hybrid: one part only).
+inline void selectLammpsParts(Session& session, const Args& args, bool overlay) {
+  args.expectCount(2, 1, -1, "STYLE [ARGS] ... (LAMMPS's SPH pair styles)");
+  PairSphParams pair = lammpsPairBase();
+  std::vector<const LammpsPairPart*> parts;
+  size_t second = 0;  // the word of the second style
+  for (size_t i = 2; i < args.size();) {
+    if (parts.size() == 1) second = i;
+    const LammpsPairPart* part = findLammpsPart(args[i]);
+    if (!part) args.fail(i, fmt::format("one of LAMMPS's SPH pair styles ({})", lammpsPartNames()));
+    for (const LammpsPairPart* seen : parts) {
+      if (seen == part) args.failWith(i, fmt::format("{} given twice", part->name));
+    }
+    const size_t words = std::string(part->words).empty() ? 0 : 1;
+    if (words && i + 1 >= args.size()) {
+      args.fail(i + 1, fmt::format("{} after {}", part->words, part->name));
+    }
+    part->add(pair, args, i + 1);
+    parts.push_back(part);
+    i += 1 + words;
+  }
+  if (!overlay && parts.size() > 1) {
+    args.failWith(second,
+                  "sph maps pair_style hybrid with one style only (each pair of types would "
+                  "have its own); hybrid/overlay applies several to every pair of types");
+  }
+  selectLammpsPairStyle(session.system(), pair, overlay ? "hybrid/overlay" : "hybrid", parts);
+}
+
+// Their pair_coeff I J STYLE COEFFICIENTS, or I J none (the types do not interact).
+inline bool coeffLammpsParts(Session& session, const Args& args) {
+  System& s = session.system();
+  std::string styles;
+  for (const auto& part : s.pairParts) styles += (styles.empty() ? "" : ", ") + part.name;
+  const std::string what = fmt::format("a style of the pair style ({}) or none", styles);
+  const std::string& name = args.word(3, what);
+  if (name == "none") {
+    args.expectCount(4, 0, 0, "nothing after none");
+    return false;
+  }
+  for (auto& part : s.pairParts) {
+    if (part.name != name) continue;
+    PairSphParams pair = *s.pair;
+    findLammpsPart(name)->coeff(pair, args, 4);
+    s.pair = pair;
+    part.coefficients = true;
+    return true;
+  }
+  args.fail(3, what);
+}
+
+}  // namespace sph::commands
