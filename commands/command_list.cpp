@@ -63,6 +63,7 @@ const Registry& commandRegistry() {
              commands::pairSphRhosumEntry,
              commands::pairSphIdealGasEntry,
              commands::pairSphTaitWaterEntry,
+             commands::pairSphTaitWaterMorrisEntry,
              commands::pairHybridOverlayEntry,
              commands::pairHybridEntry,
              // fix styles

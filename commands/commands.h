@@ -41,6 +41,7 @@ Entry pairSphHeatConductionEntry();
 Entry pairSphRhosumEntry();
 Entry pairSphIdealGasEntry();
 Entry pairSphTaitWaterEntry();
+Entry pairSphTaitWaterMorrisEntry();
 Entry pairHybridOverlayEntry();
 Entry pairHybridEntry();
 

@@ -27,10 +27,12 @@ struct LammpsPairPart {
 const LammpsPairPart& rhosumPart();
 const LammpsPairPart& idealGasPart();
 const LammpsPairPart& taitWaterPart();
+const LammpsPairPart& taitWaterMorrisPart();
 const LammpsPairPart& heatConductionPart();
 // Every part, for hybrid/overlay.
 inline std::vector<const LammpsPairPart*> lammpsPairParts() {
-  return {&rhosumPart(), &idealGasPart(), &taitWaterPart(), &heatConductionPart()};
+  return {&rhosumPart(), &idealGasPart(), &taitWaterPart(), &taitWaterMorrisPart(),
+          &heatConductionPart()};
 }
 
 // The pair style before any part: Lucy's kernel, H from the first pair_coeff.

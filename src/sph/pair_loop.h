@@ -51,6 +51,8 @@ inline constexpr unsigned kCompiledTerms[] = {
     termBits<HeatConductionTerm>,
     // LAMMPS's sph/idealgas
     termBits<LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    // LAMMPS's sph/taitwater and sph/taitwater/morris
+    termBits<LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.

@@ -77,11 +77,16 @@ std::string TensileCorrection::explain() const {
 }
 
 std::string LaminarViscosity::describe() const {
-  return fmt::format("laminarVisc {}", nu);
+  return lammpsForm ? fmt::format("laminarVisc {} (LAMMPS sph/taitwater/morris: mu in Pa s)", nu)
+                    : fmt::format("laminarVisc {}", nu);
 }
 
 std::string LaminarViscosity::explain() const {
-  return fmt::format("laminarVisc: nu = {} m^2/s", nu);
+  return lammpsForm ? fmt::format(
+                          "laminarVisc: mu = {} Pa s, LAMMPS's sph/taitwater/morris form "
+                          "2 mu/(rho_a rho_b) F v_ab",
+                          nu)
+                    : fmt::format("laminarVisc: nu = {} m^2/s", nu);
 }
 
 std::string HeatConduction::describe() const {

@@ -34,8 +34,11 @@ struct TensileCorrection {
 };
 
 // Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity nu (m²/s).
+// lammpsForm: LAMMPS's sph/taitwater/morris instead, 2 μ/(ρ_a ρ_b) F v_ab with the dynamic
+// viscosity μ = `nu` (Pa s) and no r²/(r² + 0.01 h²), and its viscous heating.
 struct LaminarViscosity {
   double nu = 0.0;
+  bool lammpsForm = false;
   std::string describe() const;
   std::string explain() const;
 };

@@ -92,6 +92,28 @@ TEST_CASE("pair_style sph/taitwater gives LAMMPS's forces, drho/dt and desph/dt"
   checkParticleOne(P, lammpsPair(fi, fj, fvisc, mi, mj, dx, dy, vr, lucyWfd2d(r)));
 }
 
+TEST_CASE("pair_style sph/taitwater/morris gives LAMMPS's forces, drho/dt and desph/dt",
+          "[physics][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run(twoParticles("pair_style hybrid sph/taitwater/morris\n"
+                         "pair_coeff * * sph/taitwater/morris 1.0 2.0 0.3 " +
+                         std::to_string(kSupport) + "\n")));
+  const Particles& P = t.session().system().particles;
+  const double dx = -0.24, dy = -0.18, r = std::sqrt(dx * dx + dy * dy);
+  const double mi = 0.2, mj = 0.1, rhoi = 1.1, rhoj = 0.9;
+  const double vx = 0.3 + 0.2, vy = 0.1 - 0.05, vr = dx * vx + dy * vy;
+  // pair_sph_taitwater_morris.cpp
+  const double B = 2.0 * 2.0 * 1.0 / 7.0, wfd = lucyWfd2d(r);
+  const double fi = B * (std::pow(rhoi, 7) - 1.0) / (rhoi * rhoi);
+  const double fj = B * (std::pow(rhoj, 7) - 1.0) / (rhoj * rhoj);
+  const double fvisc = 2 * 0.3 / (rhoi * rhoj) * mi * mj * wfd;
+  const double fpair = -mi * mj * (fi + fj) * wfd;
+  const Expected e{dx * fpair + vx * fvisc, dy * fpair + vy * fvisc, mj * vr * wfd,
+                   -0.5 * (fpair * vr + fvisc * (vx * vx + vy * vy))};
+  checkParticleOne(P, e);
+}
+
 TEST_CASE("sph/rhosum in hybrid/overlay sums LAMMPS's quadric kernel before the forces",
           "[physics][lammps]") {
   TestSession t;
@@ -120,7 +142,8 @@ TEST_CASE("LAMMPS's pair styles refuse what sph cannot map, with one ERROR each"
         "ERROR: pair_style hybrid/overlay: expected N after sph/rhosum, got nothing (in.test:1)");
   CHECK(t.errorOf("pair_style hybrid/overlay sph/idealgas lj/cut 2.5") ==
         "ERROR: pair_style hybrid/overlay: expected one of LAMMPS's SPH pair styles (sph/rhosum, "
-        "sph/idealgas, sph/taitwater, sph/heatconduction), got 'lj/cut' (in.test:1)");
+        "sph/idealgas, sph/taitwater, sph/taitwater/morris, sph/heatconduction), got 'lj/cut' "
+        "(in.test:1)");
   CHECK(t.errorOf("pair_style hybrid sph/rhosum 1 sph/idealgas") ==
         "ERROR: pair_style hybrid: sph maps pair_style hybrid with one style only (each pair of "
         "types would have its own); hybrid/overlay applies several to every pair of types "

@@ -54,9 +54,9 @@ struct TermList {
   }
 };
 
-using PairTermTypes =
-    TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm, ContinuityTerm,
-             EnergyTerm, DensityDiffusionTerm, HeatConductionTerm, LocalArtificialViscosityTerm>;
+using PairTermTypes = TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm,
+                               ContinuityTerm, EnergyTerm, DensityDiffusionTerm, HeatConductionTerm,
+                               LocalArtificialViscosityTerm, LammpsLaminarViscosityTerm>;
 
 // The combination of the given terms.
 template <typename... Terms>
