@@ -24,15 +24,22 @@ std::string FixSphDensityKernelSum::describe() const {
 }
 
 void FixSphDensityKernelSum::contribute(PhysicsConfig& config) const {
-  config.neighborList = true;
+  // A summation runs over the pair loop's cluster pairs where it has them (and otherwise the
+  // index list, which the pair loop then has); Shepard's filter needs the list.
+  if (kind_ == Kind::Shepard) config.neighborList = true;
+  config.neighborsBeforeForces = true;
 }
 
 void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   if (context.system.step % every_ != 0) return;
   Particles& P = context.system.particles;
-  if (kind_ != Kind::Shepard) {
+  const bool quadric = kind_ == Kind::LammpsQuadric;
+  if (kind_ != Kind::Shepard && context.clusters) {
+    summationDensity(P, *context.clusters, context.pair(), context.dimension(), groupBit(),
+                     quadric);
+  } else if (kind_ != Kind::Shepard) {
     summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit(),
-                     kind_ == Kind::LammpsQuadric);
+                     quadric);
   } else {
     shepardDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
   }

@@ -171,7 +171,7 @@ bool NeighborManager::update(System& system, bool force,
   // Only the fixes that read neighbours (updateDensity) look at the ghosts before the run
   // refreshes them after the equation of state; without them, this refresh (one exchange
   // round on several ranks) would be overwritten unread.
-  if (needList_) system.particles.refreshGhosts();
+  if (ghostsForFixes_) system.particles.refreshGhosts();
   return false;
 }
 

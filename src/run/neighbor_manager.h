@@ -22,10 +22,14 @@ namespace sph {
 // they outlast the run.
 class NeighborManager {
  public:
-  // listForFixes: a fix reads the list; listForPairs: the pair loop must use it.
-  void configure(double support, double skin, bool listForFixes, bool listForPairs) {
+  // listForFixes: a fix reads the list; listForPairs: the pair loop must use it;
+  // ghostsForFixes: a fix reads neighbours before the forces (updateDensity), so the ghosts
+  // are refreshed for it after the particles move.
+  void configure(double support, double skin, bool listForFixes, bool listForPairs,
+                 bool ghostsForFixes) {
     support_ = support, skin_ = skin;
     needList_ = listForFixes || listForPairs, pairsUseList_ = listForPairs;
+    ghostsForFixes_ = ghostsForFixes;
   }
   // fix balance: rebalance the subdomains at rebuilds on this schedule (several MPI ranks).
   void setBalance(const std::optional<BalanceSchedule>& balance) { balance_ = balance; }
@@ -61,6 +65,7 @@ class NeighborManager {
   NeighborList list_;
   NeighborRanges ranges_;
   bool needList_ = false, pairsUseList_ = false, neighborsReplayed_ = false;
+  bool ghostsForFixes_ = false;
   std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;
   std::int64_t builds_ = 0;

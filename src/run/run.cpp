@@ -123,7 +123,8 @@ void Runner::setup() {
   // Cluster pairs hold every pair within the cutoff; only the index list can leave out type
   // pairs.
   neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList,
-                       !system_.allPairsInteract());
+                       !system_.allPairsInteract(),
+                       config_.neighborList || config_.neighborsBeforeForces);
   neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
 }
@@ -258,7 +259,9 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     ~EndRun() { budget.endRun(); }
   } endRun{threads};
   setup();
-  RunContext context{system_, session_.log(), neighbors_.list(), config_, deltaP_};
+  RunContext context{system_,           session_.log(),
+                     neighbors_.list(), config_,
+                     deltaP_,           neighbors_.pairsUseList() ? nullptr : &neighbors_.ranges()};
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
   // corrected state at the end of the last step they would differ, so a run that continues
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.

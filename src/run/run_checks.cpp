@@ -58,9 +58,10 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
     // One rank makes every image a particle meets (periodic_ghosts.h); the halo exchange of
     // several ranks sends one.
     if (world().parallel() && system.box.periodic(d) && cutoff >= 0.5 * system.box.length()[d]) {
-      fail(fmt::format("the periodic box is {} m in {}, less than twice the cutoff 2h + skin = {} "
-                       "m, which needs one MPI rank",
-                       system.box.length()[d], "xyz"[d], cutoff));
+      fail(
+          fmt::format("the periodic box is {} m in {}, less than twice the cutoff 2h + skin = {} "
+                      "m, which needs one MPI rank",
+                      system.box.length()[d], "xyz"[d], cutoff));
     }
   }
 }

@@ -2,6 +2,7 @@
 #include "app/system.h"
 #include "core/log.h"
 #include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
 #include "sph/physics_config.h"
 
 namespace sph {
@@ -14,6 +15,8 @@ struct RunContext {
   const NeighborList& neighbors;
   PhysicsConfig config;
   double deltaP = 0.0;  // tensCorr's Δp, resolved
+  // The cluster pairs, where the pair loop runs over them (all pairs of types interact).
+  const NeighborRanges* clusters = nullptr;
 
   const PairSphParams& pair() const { return *system.pair; }
   int dimension() const { return system.dimension; }

@@ -108,9 +108,10 @@ struct QuadricKernel {
         norm((Dim == 2 ? 5.0 / std::numbers::pi : 2.1541870227086614782) /
              std::pow(2.0 * smoothing, Dim)) {}
   double support() const { return 2.0 * h; }
-  double W(double r) const {
+  double W(double r) const { return r < 2.0 * h ? WInside(r) : 0.0; }
+  double WInside(double r) const {
     const double t = 1.0 - r * r * invSupport2;
-    return t > 0.0 ? norm * t * t * t * t : 0.0;
+    return norm * t * t * t * t;
   }
 };
 

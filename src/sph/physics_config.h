@@ -12,6 +12,7 @@ struct PhysicsConfig {
   bool evolveEnergy = false;               // some pair term gives de/dt (set by the run)
   std::optional<double> diffusionDelta;    // fix sph/density/diffusion δ
   bool neighborList = false;               // a fix reads the index list (RunContext::neighbors)
+  bool neighborsBeforeForces = false;      // a fix reads neighbours in updateDensity
   std::optional<BalanceSchedule> balance;  // fix balance (several MPI ranks)
 };
 

@@ -3,7 +3,9 @@
 
 #include "../commands/test_session.h"
 #include "neighbor/neighbor_list.h"
+#include "neighbor/neighbor_ranges.h"
 #include "neighbor/periodic_ghosts.h"
+#include "neighbor/random_patch.h"
 #include "scene_builder.h"
 #include "sph/force_loop.h"
 
@@ -68,4 +70,65 @@ TEST_CASE("a particle crossing a periodic face keeps its neighbours", "[physics]
     CHECK(s.box.inside(s.particles.x[i], 2));
   }
   CHECK(s.time == Approx(401 * 5e-5));
+}
+
+TEST_CASE("summation density over cluster pairs equals the index list's", "[physics][density]") {
+  for (int dimension : {2, 3}) {
+    for (bool quadric : {false, true}) {
+      // A jittered lattice with periodic images, as a run has it.
+      Particles P = test::randomPatch(dimension, dimension == 2 ? 30 : 10, 0.001, 7);
+      PairSphParams pair;
+      pair.kernel = KernelKind::Lucy;
+      pair.h = 0.0013;
+      const double cutoff = 2.2 * pair.h;
+      NeighborList list;
+      list.build(P, dimension, cutoff, {}, 0);
+      NeighborRanges ranges;
+      ranges.build(P, dimension, cutoff);
+      Particles byList = P, byClusters = P;
+      summationDensity(byList, list, pair, dimension, 1u, quadric);
+      summationDensity(byClusters, ranges, pair, dimension, 1u, quadric);
+      INFO(dimension << "D" << (quadric ? ", quadric" : ", Lucy"));
+      double worst = 0.0;
+      for (size_t i = 0; i < P.owned(); ++i) {
+        worst = std::max(worst, std::abs(byClusters.rho[i] / byList.rho[i] - 1.0));
+      }
+      CHECK(worst < 1e-13);
+    }
+  }
+}
+
+TEST_CASE("a run's summation density sees where the periodic images are now",
+          "[physics][density]") {
+  // A lattice drifting across the periodic faces (no pressure, so no forces): each step's
+  // kernel sum must come from this step's ghost positions, as a sum over the index list of the
+  // final positions gives it. With the images a step behind it is off by 5 % at the faces.
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run("dimension 2\n"
+            "lattice sq 0.001\n"
+            "region box block 0 12 0 12 -0.5 0.5\n"
+            "create_box 1 box\n"
+            "create_atoms 1 box\n"
+            "mass 1 1e-3\n"
+            "set group all density 1000\n"
+            "velocity all set 0.5 0.2 0\n"
+            "pair_style sph lucy 0.0013\n"
+            "pair_coeff * *\n"
+            "fix rho all sph/density/summation\n"
+            "fix nve all nve/sph\n"
+            "timestep 2e-4\n"
+            "thermo 0\n"
+            "run 7\n"));
+  const System& s = t.session().system();
+  Particles P = s.particles;
+  createPeriodicGhosts(P, s.box, 2, 2.2 * s.pair->h);
+  NeighborList list;
+  list.build(P, 2, 2.2 * s.pair->h, {}, 0);
+  summationDensity(P, list, *s.pair, 2, 1u);
+  double worst = 0.0;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    worst = std::max(worst, std::abs(s.particles.rho[i] / P.rho[i] - 1.0));
+  }
+  CHECK(worst < 1e-12);
 }

@@ -1,0 +1,118 @@
+// Summation density over cluster pairs: the pair loop's traversal (pair_loop_impl.h) with one
+// field, so that the kernel sums vectorise and need no index list.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <vector>
+
+#include "sph/force_loop.h"
+#include "sph/kernels.h"
+
+namespace sph {
+
+namespace {
+constexpr int kTile = ClusterPairs::kClusterSize;
+
+// Σ_b m_b W_ab over the cluster pairs, self excluded, into `sum` (sorted positions), with
+// Newton's third law inside each chunk as the pair loop has it.
+template <typename Kernel>
+void sumOverClusters(const Kernel& kernel, const ClusterPairs& pairs, const double* x0,
+                     const double* x1, const double* x2, const double* m, std::int64_t entries,
+                     double* sum) {
+  constexpr bool z = Kernel::dimension == 3;
+  const double cut2 = kernel.support() * kernel.support();
+  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
+#pragma omp parallel for schedule(dynamic, 1) firstprivate(kernel)
+  for (std::int64_t n = 0; n < chunks; ++n) {
+    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(n)];
+    const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
+    const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
+    for (std::int64_t a = s0; a < s1; ++a) sum[a] = 0.0;
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      const std::int64_t iStart = pairs.clusterStart(c);
+      const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
+      double acc[kTile][kTile] = {};
+      for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+        const bool newton = t < pairs.newtonEnd(c);
+        const std::uint32_t j = chunk.tiles[t];
+        const std::int64_t start = pairs.clusterStart(j);
+        const std::int64_t window = std::min(start, entries - kTile);
+        const int lo = static_cast<int>(start - window);
+        const int hi = lo + static_cast<int>(pairs.clusterStart(j + 1) - start);
+        double reaction[kTile] = {};
+        for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
+          const int i = std::countr_zero(bits);
+          const std::int64_t a = iStart + i;
+          const double xa = x0[a], ya = x1[a], za = z ? x2[a] : 0.0, ma = m[a];
+          double* const row = acc[i];
+#pragma omp simd simdlen(kTile)
+          for (std::int64_t k = 0; k < kTile; ++k) {
+            const std::int64_t b = window + k;
+            const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
+            const double dx = xa - x0[b], dy = ya - x1[b], dz = z ? za - x2[b] : 0.0;
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            // A select: W's polynomial far outside the support (padding) may overflow.
+            const double w = kernel.WInside(std::sqrt(r2));
+            const double inside = valid & (r2 < cut2) ? w : 0.0;
+            row[k] += m[b] * inside;
+            reaction[k] += ma * inside;
+          }
+        }
+        if (newton) {
+          for (int k = lo; k < hi; ++k) sum[window + k] += reaction[k];
+        }
+      }
+      for (int i = 0; i < iLength; ++i) {
+        double s = 0.0;
+        for (int k = 0; k < kTile; ++k) s += acc[i][k];
+        sum[iStart + i] += s;
+      }
+    }
+  }
+}
+
+template <typename Kernel>
+void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& kernel,
+                    std::uint32_t groupBit) {
+  const std::vector<std::uint32_t>& order = ranges.order();
+  const std::int64_t n = static_cast<std::int64_t>(P.size());
+  // Whole windows of kTile entries: padding far away and massless, as the pair loop's.
+  const std::int64_t entries = std::max<std::int64_t>(n, kTile);
+  constexpr double kFar = 1e30;
+  std::vector<double> x0(entries, kFar), x1(entries, kFar), x2(entries, kFar), m(entries, 0.0),
+      sum(entries, 0.0);
+  const auto px = P.x.pointers();
+  constexpr bool z = Kernel::dimension == 3;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[static_cast<size_t>(k)];
+    x0[k] = px[0][i], x1[k] = px[1][i], m[k] = P.mass[i];
+    if constexpr (z) x2[k] = px[2][i];
+  }
+  sumOverClusters(kernel, ranges.clusters(), x0.data(), x1.data(), x2.data(), m.data(), entries,
+                  sum.data());
+  const double w0 = kernel.W(0.0);
+  const size_t owned = P.owned();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[static_cast<size_t>(k)];
+    if (i < owned && (P.groupMask[i] & groupBit)) P.rho[i] = P.mass[i] * w0 + sum[k];
+  }
+}
+}  // namespace
+
+void summationDensity(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
+                      int dimension, std::uint32_t groupBit, bool quadricKernel) {
+  if (quadricKernel) {
+    if (dimension == 2) {
+      clusterDensity(P, ranges, QuadricKernel<2>(pair.h), groupBit);
+    } else {
+      clusterDensity(P, ranges, QuadricKernel<3>(pair.h), groupBit);
+    }
+    return;
+  }
+  withKernel(pair.kernel, dimension, pair.h,
+             [&](const auto& kernel) { clusterDensity(P, ranges, kernel, groupBit); });
+}
+
+}  // namespace sph
