@@ -40,8 +40,8 @@ forces, each particle's density becomes the kernel sum
   rho_a = sum_b m_b W_ab   (b = a included)
 as sph's fix sph/density/summation every N over all particles, but with LAMMPS's kernel for
 it: not Lucy's but the quadric W = sigma/h^d (1 - r^2/h^2)^4 of support h (sigma = 5/pi in
-2D, 2.1541870227 in 3D). N = 0 never sums (LAMMPS's default). It gives no forces: LAMMPS scripts combine
-it with sph/idealgas or sph/taitwater in pair_style hybrid/overlay.
+2D, 2.1541870227 in 3D). N = 0 never sums (LAMMPS's default). It gives no forces: LAMMPS
+scripts combine it with sph/idealgas or sph/taitwater in pair_style hybrid/overlay.
 
 pair_coeff I J h
   h   LAMMPS's h: the kernel's support in m, twice sph's H (the same for every style)
