@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/registry.h"
 #include "app/session.h"
 #include "shell/args.h"
 #include "sph/pair_sph_params.h"
@@ -65,6 +66,18 @@ inline void requireSameCoefficient(const Args& args, size_t i, const char* name,
   }
 }
 
+// Words first and first + 1 are Tait's rho0 and c0 (sph/taitwater, sph/taitwater/morris):
+// LAMMPS's B = c0^2 rho0/7, with gamma 7.
+inline void taitCoefficients(PairSphParams& pair, const Args& args, size_t first) {
+  const double rho0 = args.positiveReal(first, "rho0, the reference density in kg/m^3 (> 0)");
+  const double c0 = args.positiveReal(first + 1, "c0, the sound speed in m/s (> 0)");
+  EosParams& eos = *pair.lammps->eos;
+  requireSameCoefficient(args, first, "reference density rho0", eos.rho0, rho0);
+  requireSameCoefficient(args, first + 1, "Tait coefficient B", eos.B, c0 * c0 * rho0 / 7.0);
+  eos.rho0 = rho0;
+  eos.B = c0 * c0 * rho0 / 7.0;
+}
+
 // Word i is LAMMPS's h, the kernel's support (2 H): the same for every part and pair_coeff.
 inline double lammpsSupport(const PairSphParams& pair, const Args& args, size_t i) {
   const double support =
@@ -93,6 +106,19 @@ inline bool coeffLammpsPart(Session& session, const Args& args, const LammpsPair
   s.pair = pair;
   s.pairParts.front().coefficients = true;
   return true;
+}
+
+// The entry of pair_style PART alone: its run and its pair_coeff.
+template <const LammpsPairPart& (*Part)()>
+Entry lammpsPartEntry(const char* summary, const char* usage, const char* help) {
+  return {
+      EntryKind::PairStyle,
+      Part().name,
+      summary,
+      usage,
+      help,
+      [](Session& session, const Args& args) { runLammpsPart(session, args, Part()); },
+      [](Session& session, const Args& args) { return coeffLammpsPart(session, args, Part()); }};
 }
 
 // The words from `first` to the end must be `count` of them, for `part`'s pair_coeff.

@@ -19,13 +19,6 @@ void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   pair.heatConduction->diffusivity = D;
   pair.h = 0.5 * support;
 }
-
-void run(Session& session, const Args& args) {
-  runLammpsPart(session, args, heatConductionPart());
-}
-bool coeff(Session& session, const Args& args) {
-  return coeffLammpsPart(session, args, heatConductionPart());
-}
 }  // namespace
 
 const LammpsPairPart& heatConductionPart() {
@@ -34,11 +27,10 @@ const LammpsPairPart& heatConductionPart() {
 }
 
 Entry pairSphHeatConductionEntry() {
-  return {EntryKind::PairStyle,
-          "sph/heatconduction",
-          "LAMMPS's SPH heat conduction (Lucy kernel)",
-          "pair_style sph/heatconduction, then pair_coeff I J D h",
-          R"help(LAMMPS's pair style sph/heatconduction (its SPH package, Ganzenmueller et al.),
+  return lammpsPartEntry<heatConductionPart>(
+      "LAMMPS's SPH heat conduction (Lucy kernel)",
+      "pair_style sph/heatconduction, then pair_coeff I J D h",
+      R"help(LAMMPS's pair style sph/heatconduction (its SPH package, Ganzenmueller et al.),
 as sph's own pair loop: the same as
   pair_style sph lucy H heatConduction D
 with H = h/2, except that the energy that diffuses is each particle's m e, as in LAMMPS:
@@ -56,9 +48,7 @@ the first is an ERROR.
 
 Example (LAMMPS's examples/PACKAGES/sph/heatconduction):
   pair_style sph/heatconduction
-  pair_coeff 1 1 1.0e-4 2.0e-2)help",
-          run,
-          coeff};
+  pair_coeff 1 1 1.0e-4 2.0e-2)help");
 }
 
 }  // namespace sph::commands

@@ -35,13 +35,6 @@ void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   pair.artVisc->eta2 = 0.01 * support * support;
   pair.h = 0.5 * support;
 }
-
-void run(Session& session, const Args& args) {
-  runLammpsPart(session, args, idealGasPart());
-}
-bool coeff(Session& session, const Args& args) {
-  return coeffLammpsPart(session, args, idealGasPart());
-}
 }  // namespace
 
 const LammpsPairPart& idealGasPart() {
@@ -50,11 +43,10 @@ const LammpsPairPart& idealGasPart() {
 }
 
 Entry pairSphIdealGasEntry() {
-  return {EntryKind::PairStyle,
-          "sph/idealgas",
-          "LAMMPS's SPH ideal gas (Lucy kernel)",
-          "pair_style sph/idealgas, then pair_coeff I J viscosity h",
-          R"help(LAMMPS's pair style sph/idealgas (its SPH package) as sph's own pair loop, with
+  return lammpsPartEntry<idealGasPart>(
+      "LAMMPS's SPH ideal gas (Lucy kernel)",
+      "pair_style sph/idealgas, then pair_coeff I J viscosity h",
+      R"help(LAMMPS's pair style sph/idealgas (its SPH package) as sph's own pair loop, with
 LAMMPS's equations:
   P = 0.4 rho e                   (an ideal gas with gamma = 1.4, as fix sph/pressure
                                    idealgas 1.4 over all particles)
@@ -76,9 +68,7 @@ sph keeps one alpha and one h for all pairs of types.
 Example (LAMMPS's examples/PACKAGES/sph/shock_tube):
   pair_style hybrid/overlay sph/rhosum 1 sph/idealgas
   pair_coeff * * sph/rhosum 4.0
-  pair_coeff * * sph/idealgas 0.75 4.0)help",
-          run,
-          coeff};
+  pair_coeff * * sph/idealgas 0.75 4.0)help");
 }
 
 }  // namespace sph::commands

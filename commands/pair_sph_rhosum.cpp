@@ -16,13 +16,6 @@ void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   expectCoeffCount(args, first, 1, rhosumPart());
   pair.h = 0.5 * lammpsSupport(pair, args, first);
 }
-
-void run(Session& session, const Args& args) {
-  runLammpsPart(session, args, rhosumPart());
-}
-bool coeff(Session& session, const Args& args) {
-  return coeffLammpsPart(session, args, rhosumPart());
-}
 }  // namespace
 
 const LammpsPairPart& rhosumPart() {
@@ -31,11 +24,10 @@ const LammpsPairPart& rhosumPart() {
 }
 
 Entry pairSphRhosumEntry() {
-  return {EntryKind::PairStyle,
-          "sph/rhosum",
-          "LAMMPS's SPH summation density (quadric kernel)",
-          "pair_style sph/rhosum N, then pair_coeff I J h",
-          R"help(LAMMPS's pair style sph/rhosum (its SPH package): every N steps, before the
+  return lammpsPartEntry<rhosumPart>(
+      "LAMMPS's SPH summation density (quadric kernel)",
+      "pair_style sph/rhosum N, then pair_coeff I J h",
+      R"help(LAMMPS's pair style sph/rhosum (its SPH package): every N steps, before the
 forces, each particle's density becomes the kernel sum
   rho_a = sum_b m_b W_ab   (b = a included)
 as sph's fix sph/density/summation every N over all particles, but with LAMMPS's kernel for
@@ -49,9 +41,7 @@ pair_coeff I J h
 Example (LAMMPS's examples/PACKAGES/sph/shock_tube):
   pair_style hybrid/overlay sph/rhosum 1 sph/idealgas
   pair_coeff * * sph/rhosum 4.0
-  pair_coeff * * sph/idealgas 0.75 4.0)help",
-          run,
-          coeff};
+  pair_coeff * * sph/idealgas 0.75 4.0)help");
 }
 
 }  // namespace sph::commands

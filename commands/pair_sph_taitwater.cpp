@@ -17,27 +17,17 @@ void add(PairSphParams& pair, const Args&, size_t) {
 // has H = h/2) and eta^2 0.01 h^2.
 void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   expectCoeffCount(args, first, 4, taitWaterPart());
-  const double rho0 = args.positiveReal(first, "rho0, the reference density in kg/m^3 (> 0)");
+  taitCoefficients(pair, args, first);
   const double c0 = args.positiveReal(first + 1, "c0, the sound speed in m/s (> 0)");
   const double alpha =
       args.nonNegativeReal(first + 2, "alpha, LAMMPS's artificial viscosity (>= 0)");
   const double support = lammpsSupport(pair, args, first + 3);
-  requireSameCoefficient(args, first, "reference density rho0", pair.lammps->eos->rho0, rho0);
   requireSameCoefficient(args, first + 1, "sound speed c0", pair.artVisc->soundSpeed, c0);
   requireSameCoefficient(args, first + 2, "artificial viscosity", pair.artVisc->alpha, 2.0 * alpha);
-  pair.lammps->eos->rho0 = rho0;
-  pair.lammps->eos->B = c0 * c0 * rho0 / 7.0;
   pair.artVisc->soundSpeed = c0;
   pair.artVisc->alpha = 2.0 * alpha;
   pair.artVisc->eta2 = 0.01 * support * support;
   pair.h = 0.5 * support;
-}
-
-void run(Session& session, const Args& args) {
-  runLammpsPart(session, args, taitWaterPart());
-}
-bool coeff(Session& session, const Args& args) {
-  return coeffLammpsPart(session, args, taitWaterPart());
 }
 }  // namespace
 
@@ -47,11 +37,10 @@ const LammpsPairPart& taitWaterPart() {
 }
 
 Entry pairSphTaitWaterEntry() {
-  return {EntryKind::PairStyle,
-          "sph/taitwater",
-          "LAMMPS's SPH Tait water (Lucy kernel)",
-          "pair_style sph/taitwater, then pair_coeff I J rho0 c0 alpha h",
-          R"help(LAMMPS's pair style sph/taitwater (its SPH package) as sph's own pair loop, with
+  return lammpsPartEntry<taitWaterPart>(
+      "LAMMPS's SPH Tait water (Lucy kernel)",
+      "pair_style sph/taitwater, then pair_coeff I J rho0 c0 alpha h",
+      R"help(LAMMPS's pair style sph/taitwater (its SPH package) as sph's own pair loop, with
 LAMMPS's equations:
   P = B ((rho/rho0)^7 - 1),  B = c0^2 rho0/7   (as fix sph/pressure Tait over all particles)
   dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad_a W_ab
@@ -73,9 +62,7 @@ sph keeps one value of each for all pairs of types.
 
 Example:
   pair_style sph/taitwater
-  pair_coeff * * 1000.0 10.0 1.0 0.03)help",
-          run,
-          coeff};
+  pair_coeff * * 1000.0 10.0 1.0 0.03)help");
 }
 
 }  // namespace sph::commands

@@ -16,25 +16,12 @@ void add(PairSphParams& pair, const Args&, size_t) {
 // rho0 c0 mu h. LAMMPS's B = c0^2 rho0/7; mu is the dynamic viscosity.
 void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   expectCoeffCount(args, first, 4, taitWaterMorrisPart());
-  const double rho0 = args.positiveReal(first, "rho0, the reference density in kg/m^3 (> 0)");
-  const double c0 = args.positiveReal(first + 1, "c0, the sound speed in m/s (> 0)");
   const double mu = args.positiveReal(first + 2, "viscosity, the dynamic viscosity in Pa s (> 0)");
   const double support = lammpsSupport(pair, args, first + 3);
-  requireSameCoefficient(args, first, "reference density rho0", pair.lammps->eos->rho0, rho0);
-  requireSameCoefficient(args, first + 1, "Tait coefficient B", pair.lammps->eos->B,
-                         c0 * c0 * rho0 / 7.0);
+  taitCoefficients(pair, args, first);
   requireSameCoefficient(args, first + 2, "dynamic viscosity", pair.laminarVisc->nu, mu);
-  pair.lammps->eos->rho0 = rho0;
-  pair.lammps->eos->B = c0 * c0 * rho0 / 7.0;
   pair.laminarVisc->nu = mu;
   pair.h = 0.5 * support;
-}
-
-void run(Session& session, const Args& args) {
-  runLammpsPart(session, args, taitWaterMorrisPart());
-}
-bool coeff(Session& session, const Args& args) {
-  return coeffLammpsPart(session, args, taitWaterMorrisPart());
 }
 }  // namespace
 
@@ -45,11 +32,10 @@ const LammpsPairPart& taitWaterMorrisPart() {
 }
 
 Entry pairSphTaitWaterMorrisEntry() {
-  return {EntryKind::PairStyle,
-          "sph/taitwater/morris",
-          "LAMMPS's SPH Tait water with laminar viscosity (Lucy kernel)",
-          "pair_style sph/taitwater/morris, then pair_coeff I J rho0 c0 viscosity h",
-          R"help(LAMMPS's pair style sph/taitwater/morris (its SPH package) as sph's own pair
+  return lammpsPartEntry<taitWaterMorrisPart>(
+      "LAMMPS's SPH Tait water with laminar viscosity (Lucy kernel)",
+      "pair_style sph/taitwater/morris, then pair_coeff I J rho0 c0 viscosity h",
+      R"help(LAMMPS's pair style sph/taitwater/morris (its SPH package) as sph's own pair
 loop, with LAMMPS's equations:
   P = B ((rho/rho0)^7 - 1),  B = c0^2 rho0/7   (as fix sph/pressure Tait over all particles)
   dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) grad_a W_ab
@@ -72,9 +58,7 @@ sph keeps one value of each for all pairs of types.
 Example (LAMMPS's examples/PACKAGES/sph/cavity_flow):
   pair_style hybrid sph/taitwater/morris
   pair_coeff * * sph/taitwater/morris 1000 0.1 1.0e-3 6.5e-5
-  pair_coeff 2 3 none)help",
-          run,
-          coeff};
+  pair_coeff 2 3 none)help");
 }
 
 }  // namespace sph::commands

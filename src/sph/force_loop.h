@@ -55,9 +55,8 @@ void summationDensity(Particles& particles, const NeighborList& neighbors,
                       const PairSphParams& pair, int dimension, std::uint32_t groupBit,
                       bool quadricKernel = false);
 // The same over cluster pairs (all pairs of types interact), the sums vectorised.
-void summationDensity(Particles& particles, const NeighborRanges& ranges,
-                      const PairSphParams& pair, int dimension, std::uint32_t groupBit,
-                      bool quadricKernel = false);
+void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
+                      int dimension, std::uint32_t groupBit, bool quadricKernel = false);
 
 // Shepard filter ρ_a = Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab (self included).
 void shepardDensity(Particles& particles, const NeighborList& neighbors, const PairSphParams& pair,
