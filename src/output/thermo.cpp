@@ -152,7 +152,8 @@ std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
     const double n = static_cast<double>(world().sum(static_cast<std::int64_t>(P.owned())));
     const double extra = system.thermo.extraDof.value_or(system.dimension);
     const double dof = system.dimension * n - extra;
-    return dof > 0.0 ? 2.0 * kineticEnergy(P) / (dof * kBoltzmann) : 0.0;
+    const double kB = system.units == "lj" ? 1.0 : kBoltzmann;  // LAMMPS's lj: k_B = 1
+    return dof > 0.0 ? 2.0 * kineticEnergy(P) / (dof * kB) : 0.0;
   }
   if (name == "vol") {
     // The box's volume, its area in 2D (as LAMMPS's vol).

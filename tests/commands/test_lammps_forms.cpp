@@ -205,3 +205,30 @@ TEST_CASE("dump_modify first yes writes at the start of the next run whatever it
   CHECK(steps("b.txt") == "10 20 ");
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("units lj takes the numbers as they are, with LAMMPS's lj defaults",
+          "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(t.run("units lj\n"));
+  CHECK(t.output().rfind("NOTE: units lj: sph computes with the script's numbers as they are", 0) ==
+        0);
+  const System& s = t.session().system();
+  CHECK(s.units == "lj");
+  CHECK(s.dt == 0.005);
+  CHECK(s.thermo.normalize);
+  // Repeating it changes nothing; a timestep after it stays.
+  REQUIRE_FALSE(t.run("timestep 0.001\nthermo_modify norm no\nunits lj\n"));
+  CHECK(s.dt == 0.001);
+  CHECK_FALSE(s.thermo.normalize);
+  // temp with k_B = 1: 2 KE / (dof k_B) for two particles of mass 2 at speed 1 in 2D.
+  REQUIRE_FALSE(
+      t.run("dimension 2\nregion box block 0 4 0 4 -0.5 0.5 units box\ncreate_box 1 box\n"
+            "create_atoms 1 single 1 1 0 units box\ncreate_atoms 1 single 3 3 0 units box\n"
+            "mass 1 2\nvelocity all set 1 0 0\n"
+            "variable T equal temp\nprint \"T = ${T}\"\n"));
+  // dof = 2 N - 2 = 2, KE = 2: T = 2.
+  CHECK(t.output().find("T = 2\n") != std::string::npos);
+  // Back to si: LAMMPS's si defaults again.
+  REQUIRE_FALSE(t.run("units si\n"));
+  CHECK(s.dt == 1e-8);
+}

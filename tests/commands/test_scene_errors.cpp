@@ -85,8 +85,9 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
 
   const std::vector<Case> table = {
       // units, dimension, boundary, atom_style
-      {"", "units metal", "units: expected si (the only unit system sph supports), got 'metal'"},
-      {"", "units", "units: expected si, got 0 arguments"},
+      {"", "units metal",
+       "units: expected si or lj (LAMMPS's other unit systems are not sph's), got 'metal'"},
+      {"", "units", "units: expected si or lj, got 0 arguments"},
       {"", "dimension 4", "dimension: expected 2 or 3, got '4'"},
       {k2d, "dimension 3",
        "dimension: the box exists already; dimension must come before create_box or read_data"},
