@@ -85,6 +85,7 @@ const Registry& commandRegistry() {
              commands::fixAddforceEntry,
              commands::fixEnforce2dEntry,
              commands::fixDtSphEntry,
+             commands::fixDtResetEntry,
              commands::fixCheckTimestepSphEntry,
              commands::fixPrintEntry,
              // region styles

@@ -96,6 +96,7 @@ Entry fixSetforceEntry();
 Entry fixAddforceEntry();
 Entry fixEnforce2dEntry();
 Entry fixDtSphEntry();
+Entry fixDtResetEntry();
 Entry fixCheckTimestepSphEntry();
 Entry fixPrintEntry();
 

@@ -38,7 +38,18 @@ std::string parseColumn(const Session& session, const Args& args, size_t i) {
     }
     return word;
   }
-  args.fail(i, fmt::format("a thermo keyword ({}), v_NAME or c_ID", keywordList()));
+  if (word.rfind("f_", 0) == 0) {
+    const std::string id = word.substr(2);
+    const System& s = session.system();
+    const Fix* fix = s.findFix(id);
+    if (!fix) args.failWith(i, fmt::format("no fix '{}' ({}); define it first", id, word));
+    if (!fix->scalar(s)) {
+      args.failWith(
+          i, fmt::format("fix '{}' ({}, {}) gives no number for f_ID", id, word, fix->style()));
+    }
+    return word;
+  }
+  args.fail(i, fmt::format("a thermo keyword ({}), v_NAME, c_ID or f_ID", keywordList()));
 }
 
 void run(Session& session, const Args& args) {
@@ -90,6 +101,8 @@ Styles:
     v_NAME  an equal-style variable, evaluated when printed (an undefined variable is an
             error then)
     c_ID    a compute that gives one number (compute ID G reduce ...); it must exist now
+    f_ID    a fix's number, as LAMMPS's: fix gravity's potential energy -sum m g.x (extensive),
+            fix dt/reset's last step that changed the time step
 
 Examples:
   thermo_style one

@@ -92,7 +92,8 @@ double SessionExpressionHost::variableAt(const std::string& name, size_t i) {
 
 std::optional<double> SessionExpressionHost::keyword(const std::string& name) {
   // Every thermo keyword (step time dt atoms ke rhomin ... ); the run-time ones (cpu, tps,
-  // neigh) are 0 outside a run. c_ID is the global value of compute ID, as in LAMMPS.
+  // neigh) are 0 outside a run. c_ID is the global value of compute ID, f_ID fix ID's, as in
+  // LAMMPS.
   if (name.starts_with("c_") && name.size() > 2) {
     const std::string id = name.substr(2);
     const Compute* compute = session_.system().findCompute(id);
@@ -106,6 +107,13 @@ std::optional<double> SessionExpressionHost::keyword(const std::string& name) {
     } catch (const RunError& e) {
       throw ExpressionError(e.what(), 0);
     }
+  }
+  if (name.starts_with("f_") && name.size() > 2) {
+    const std::string id = name.substr(2);
+    const Fix* fix = session_.system().findFix(id);
+    if (!fix) throw ExpressionError(fmt::format("unknown fix '{}' in '{}'", id, name), 0);
+    if (const auto value = fix->scalar(session_.system())) return *value;
+    throw ExpressionError(fmt::format("fix '{}' ({}) gives no number", id, name), 0);
   }
   return thermoKeyword(session_.system(), RunStats{}, name);
 }

@@ -1,10 +1,12 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace sph {
 
 struct RunContext;
+struct System;
 struct PhysicsConfig;
 class BinaryWriter;
 class BinaryReader;
@@ -37,6 +39,11 @@ class Fix {
   virtual void postForce(RunContext&) {}
   virtual void finalIntegrate(RunContext&) {}
   virtual void endOfStep(RunContext&) {}
+
+  // The one number LAMMPS's fix gives as f_ID (thermo, expressions), or nullopt for a fix
+  // without one; collective on several ranks. extensive: thermo_modify norm divides it by N.
+  virtual std::optional<double> scalar(const System&) const { return std::nullopt; }
+  virtual bool scalarIsExtensive() const { return false; }
 
   // Internal state beyond the parameters (which restart files replay as the fix command),
   // for write_restart and read_restart. Throws BinaryFormatError on a damaged state.

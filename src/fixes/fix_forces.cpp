@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "app/system.h"
+#include "parallel/communicator.h"
 #include "run/run_context.h"
 
 namespace sph {
@@ -19,6 +21,15 @@ void FixGravity::postForce(RunContext& context) {
   for (std::int64_t i = 0; i < n; ++i) {
     if (P.groupMask[i] & bit) P.f[i] += P.mass[i] * g_;
   }
+}
+
+std::optional<double> FixGravity::scalar(const System& system) const {
+  const Particles& P = system.particles;
+  double energy = 0.0;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (P.groupMask[i] & groupBit()) energy -= P.mass[i] * g_.dot(P.x[i]);
+  }
+  return world().sum(energy);
 }
 
 std::string FixSetAddForce::describe() const {

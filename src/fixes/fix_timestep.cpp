@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "app/system.h"
 #include "core/error.h"
 #include "fixes/timestep_limit.h"
 #include "io/binary_stream.h"
+#include "parallel/communicator.h"
 #include "run/run_context.h"
 
 namespace sph {
@@ -21,6 +24,57 @@ void FixDtSph::endOfStep(RunContext& context) {
   double dt = timestepLimit(context.system).stable(cfl_);
   if (dtMax_) dt = std::min(dt, *dtMax_);
   if (std::isfinite(dt) && dt > 0.0) context.system.dt = dt;
+}
+
+std::string FixDtReset::describe() const {
+  const auto bound = [](const std::optional<double>& b) {
+    return b ? fmt::format("{}", *b) : std::string("NULL");
+  };
+  std::string out = fmt::format("dt/reset every {} dt in [{}, {}] s, xmax {} m", p_.every,
+                                bound(p_.dtMin), bound(p_.dtMax), p_.distanceMax);
+  if (p_.energyMax) out += fmt::format(", emax {}", *p_.energyMax);
+  return out;
+}
+
+void FixDtReset::endOfStep(RunContext& context) {
+  if (context.system.step % p_.every == 0) reset(context);
+}
+
+// LAMMPS's fix_dt_reset.cpp: per particle the step that moves it XMAX at its speed, or from
+// rest under its force, the smaller, shortened until v dt + a dt²/2 is at most XMAX.
+void FixDtReset::reset(RunContext& context) {
+  System& s = context.system;
+  const Particles& P = s.particles;
+  const double xmax = p_.distanceMax, inf = std::numeric_limits<double>::infinity();
+  double smallest = inf;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if (!(P.groupMask[i] & groupBit())) continue;
+    const Vec3 v = P.v[i], f = P.f[i], a = f / P.mass[i];
+    const double speed = v.norm(), force = f.norm();
+    double dt = inf;
+    if (speed > 0.0) dt = xmax / speed;
+    if (force > 0.0) dt = std::min(dt, std::sqrt(2.0 * xmax / a.norm()));
+    if (p_.energyMax && force * speed > 0.0) dt = std::min(dt, *p_.energyMax / (force * speed));
+    if (std::isfinite(dt)) {
+      const double moved = (dt * v + 0.5 * dt * dt * a).norm();
+      if (moved > xmax) dt *= xmax / moved;
+    }
+    smallest = std::min(smallest, dt);
+  }
+  double dt = world().min(smallest);
+  if (p_.dtMin) dt = std::max(dt, *p_.dtMin);
+  if (p_.dtMax) dt = std::min(dt, *p_.dtMax);
+  if (!std::isfinite(dt) || dt == s.dt) return;
+  s.dt = dt;
+  lastChange_ = s.step;
+}
+
+void FixDtReset::writeState(BinaryWriter& out) const {
+  out.i64(lastChange_);
+}
+
+void FixDtReset::readState(BinaryReader& in) {
+  lastChange_ = in.i64();
 }
 
 std::string FixCheckTimestepSph::describe() const {

@@ -23,6 +23,35 @@ class FixDtSph : public Fix {
   std::optional<double> dtMax_;
 };
 
+// fix dt/reset N TMIN TMAX XMAX [emax EMAX] (LAMMPS's): every N steps (and at the start of a
+// run) the largest Δt, within [TMIN, TMAX], in which no particle of the group would move
+// more than XMAX (m) from its velocity and force, nor, with EMAX, change its kinetic energy
+// by more than EMAX. f_ID is the last step at which it changed Δt.
+class FixDtReset : public Fix {
+ public:
+  struct Params {
+    int every = 1;
+    std::optional<double> dtMin, dtMax, energyMax;
+    double distanceMax = 0.0;
+  };
+  FixDtReset(std::string id, std::string group, std::uint32_t bit, Params params)
+      : Fix(std::move(id), std::move(group), bit), p_(params) {}
+  std::string style() const override { return "dt/reset"; }
+  std::string describe() const override;
+  void setup(RunContext& context) override { reset(context); }
+  void endOfStep(RunContext& context) override;
+  std::optional<double> scalar(const System&) const override {
+    return static_cast<double>(lastChange_);
+  }
+  void writeState(BinaryWriter& out) const override;
+  void readState(BinaryReader& in) override;
+
+ private:
+  void reset(RunContext& context);
+  Params p_;
+  std::int64_t lastChange_ = 0;
+};
+
 // fix check/timestep/sph N FRACTION: every N steps compares Δt with the stability limit
 // (CFL = 1): a warning above FRACTION of it, an error above it.
 class FixCheckTimestepSph : public Fix {

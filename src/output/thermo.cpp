@@ -213,6 +213,10 @@ bool ThermoOutput::extensive(const std::string& column) const {
     const Compute* compute = system_.findCompute(column.substr(2));
     return compute && compute->extensive();
   }
+  if (column.rfind("f_", 0) == 0) {
+    const Fix* fix = system_.findFix(column.substr(2));
+    return fix && fix->scalarIsExtensive();
+  }
   return false;
 }
 
@@ -235,6 +239,13 @@ double ThermoOutput::rawValue(const std::string& column) const {
           fmt::format("thermo: compute '{}' ({}) is per-particle, not one number", id, column));
     }
     return compute->scalar(system_);
+  }
+  if (column.rfind("f_", 0) == 0) {
+    const std::string id = column.substr(2);
+    const Fix* fix = system_.findFix(id);
+    if (!fix) throw RunError(fmt::format("thermo: fix '{}' ({}) no longer exists", id, column));
+    if (const auto value = fix->scalar(system_)) return *value;
+    throw RunError(fmt::format("thermo: fix '{}' ({}) gives no number", id, column));
   }
   throw RunError(fmt::format("thermo: unknown column '{}'", column));
 }

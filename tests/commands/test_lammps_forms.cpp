@@ -232,3 +232,40 @@ TEST_CASE("units lj takes the numbers as they are, with LAMMPS's lj defaults",
   REQUIRE_FALSE(t.run("units si\n"));
   CHECK(s.dt == 1e-8);
 }
+
+TEST_CASE("f_ID gives fix gravity's potential energy and fix dt/reset's last change",
+          "[commands][lammps]") {
+  TestSession t;
+  REQUIRE_FALSE(
+      t.run("dimension 2\nboundary f f p\nregion box block 0 4 0 4 -0.5 0.5 units box\n"
+            "create_box 1 box\n"
+            "create_atoms 1 single 1 1 0 units box\ncreate_atoms 1 single 3 2 0 units box\n"
+            "mass 1 2\nset group all density 1000\n"
+            "pair_style sph wendland 0.1\npair_coeff * *\n"
+            "fix g all gravity -9.81 vector 0 1 0\n"
+            "variable pe equal f_g\nprint \"pe = ${pe}\"\n"));
+  // -sum m g.x = 2 * 9.81 * (1 + 2)
+  CHECK(t.output().find("pe = 58.86\n") != std::string::npos);
+  // dt/reset: from rest under gravity alone, XMAX = |a| dt^2/2 gives dt = sqrt(2 XMAX/g).
+  REQUIRE_FALSE(
+      t.run("fix nve all nve/sph\nfix dt all dt/reset 1 NULL 1 0.001 units box\n"
+            "timestep 1e-5\nthermo_style custom step dt f_dt f_g\nthermo 1\nrun 1\n"));
+  const System& s = t.session().system();
+  // Step 0 set it from the forces at rest; step 1 from the speed they gave (smaller).
+  const double atRest = std::sqrt(2.0 * 0.001 / 9.81);
+  CHECK(s.dt < atRest);
+  const double v = 9.81 * atRest, a = 9.81;
+  double expected = std::min(0.001 / v, atRest);
+  const double moved = expected * v + 0.5 * a * expected * expected;
+  if (moved > 0.001) expected *= 0.001 / moved;
+  CHECK(s.dt == Approx(expected).epsilon(1e-12));
+  CHECK(t.output().find("       1 ") != std::string::npos);
+  // f_ID of a fix without a number, and XMAX in lattice units without a lattice.
+  CHECK(t.errorOf("thermo_style custom step f_nve") ==
+        "ERROR: thermo_style: fix 'nve' (f_nve, nve/sph) gives no number for f_ID (in.test:1)");
+  CHECK(t.errorOf("fix d2 all dt/reset 1 NULL NULL 0.5") ==
+        "ERROR: fix dt/reset: XMAX is in lattice units (the default) but there is no lattice; "
+        "give units box or define a lattice (in.test:1)");
+  CHECK(t.errorOf("fix d2 all dt/reset 1 0.1 0.01 0.5 units box") ==
+        "ERROR: fix dt/reset: TMAX is below TMIN (in.test:1)");
+}

@@ -42,7 +42,7 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
        "thermo_style: expected at least one keyword after custom, got 0 arguments"},
       {"", "thermo_style custom step press",
        "thermo_style: expected a thermo keyword (step time dt atoms ke rhomin rhomax pmin pmax "
-       "vmax neigh cpu tps temp pe etotal vol), v_NAME or c_ID, got 'press'"},
+       "vmax neigh cpu tps temp pe etotal vol), v_NAME, c_ID or f_ID, got 'press'"},
       {"", "thermo_style custom v_a-b",
        "thermo_style: expected v_NAME with a variable name of letters, digits and _, got 'v_a-b'"},
       {"", "thermo_style custom step v_",
