@@ -68,6 +68,7 @@ const Registry& commandRegistry() {
              commands::pairHybridEntry,
              // fix styles
              commands::fixNveSphEntry,
+             commands::fixNveEntry,
              commands::fixNveSphStationaryEntry,
              commands::fixSphEntry,
              commands::fixSphStationaryEntry,

@@ -80,6 +80,7 @@ Entry regionUnionEntry();
 Entry regionIntersectEntry();
 
 Entry fixNveSphEntry();
+Entry fixNveEntry();
 Entry fixNveSphStationaryEntry();
 Entry fixSphEntry();
 Entry fixSphStationaryEntry();

@@ -19,8 +19,8 @@ Entry fixNveSphEntry() {
           "nve/sph",
           "integrate position, velocity, density and energy",
           "fix ID GROUP nve/sph",
-          R"help(Advances x, v, rho (with fix sph/density/continuity) and e (with an idealgas
-equation of state) of the group with a kick-drift-kick (velocity Verlet) scheme that is
+          R"help(Advances x, v, rho (with fix sph/density/continuity) and e (where a pair term
+gives de/dt: an idealgas equation of state, heatConduction, LAMMPS's styles) of the group with a kick-drift-kick (velocity Verlet) scheme that is
 second order in time. Forces at the new step are evaluated with the density and energy
 predicted to that step, so density does not lag half a step behind positions; time steps
 up to about 0.2 h/c0 are stable.

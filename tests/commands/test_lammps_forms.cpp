@@ -269,3 +269,32 @@ TEST_CASE("f_ID gives fix gravity's potential energy and fix dt/reset's last cha
   CHECK(t.errorOf("fix d2 all dt/reset 1 0.1 0.01 0.5 units box") ==
         "ERROR: fix dt/reset: TMAX is below TMIN (in.test:1)");
 }
+
+TEST_CASE("plain fix nve is nve/sph, with a NOTE, to the bit", "[commands][lammps]") {
+  const std::string scene =
+      "dimension 2\nlattice sq 0.001\nregion box block 0 6 0 6 -0.5 0.5\ncreate_box 1 box\n"
+      "create_atoms 1 box\nmass 1 1e-3\nset group all density 1000\nvelocity all set 0.1 0 0\n"
+      "set atom 7 vx 0.3\n"
+      "pair_style sph wendland 0.0013 artVisc 0.1 0 10 1.69e-8\npair_coeff * *\n"
+      "fix rho all sph/density/continuity\nfix eos all sph/pressure Tait 1.4e4 1000 7 0\n"
+      "timestep 1e-5\nthermo 0\n";
+  TestSession plain, native;
+  REQUIRE_FALSE(plain.run(scene + "fix i all nve\n"));
+  CHECK(plain.output().find("NOTE: fix nve: sph's particles are SPH particles, so this is fix "
+                            "nve/sph") != std::string::npos);
+  REQUIRE_FALSE(native.run(scene + "fix i all nve/sph\n"));
+  REQUIRE_FALSE(plain.run("run 20\n"));
+  REQUIRE_FALSE(native.run("run 20\n"));
+  const Particles &a = plain.session().system().particles, &b = native.session().system().particles;
+  REQUIRE(a.owned() == b.owned());
+  bool same = true;
+  for (size_t i = 0; i < a.owned(); ++i) {
+    same = same && a.x[i] == b.x[i] && a.v[i] == b.v[i] && a.rho[i] == b.rho[i];
+  }
+  CHECK(same);
+  // The flow moved the particles and their densities.
+  CHECK(a.rho[0] != 1000.0);
+  CHECK(plain.errorOf("fix j all nve 1") ==
+        "ERROR: fix nve: expected no arguments after nve, got 1 argument (unexpected '1') "
+        "(in.test:1)");
+}
