@@ -35,8 +35,8 @@ void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   Particles& P = context.system.particles;
   const bool quadric = kind_ == Kind::LammpsQuadric;
   if (kind_ != Kind::Shepard && context.clusters) {
-    summationDensity(P, *context.clusters, context.pair(), context.dimension(), groupBit(),
-                     quadric);
+    summationDensity(P, *context.clusters, context.pair(), context.dimension(), groupBit(), quadric,
+                     arrays_);
   } else if (kind_ != Kind::Shepard) {
     summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit(),
                      quadric);

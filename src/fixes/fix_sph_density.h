@@ -1,5 +1,6 @@
 #pragma once
 #include "fixes/fix.h"
+#include "sph/force_loop.h"
 
 namespace sph {
 
@@ -31,6 +32,7 @@ class FixSphDensityKernelSum : public Fix {
  private:
   Kind kind_;
   int every_;
+  SummationArrays arrays_;  // kept from step to step
 };
 
 // fix sph/density/diffusion DELTA: δ-SPH density diffusion (Molteni & Colagrossi 2009,

@@ -73,24 +73,31 @@ void sumOverClusters(const Kernel& kernel, const ClusterPairs& pairs, const doub
 
 template <typename Kernel>
 void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& kernel,
-                    std::uint32_t groupBit) {
+                    std::uint32_t groupBit, SummationArrays& A) {
   const std::vector<std::uint32_t>& order = ranges.order();
   const std::int64_t n = static_cast<std::int64_t>(P.size());
-  // Whole windows of kTile entries: padding far away and massless, as the pair loop's.
-  const std::int64_t entries = std::max<std::int64_t>(n, kTile);
+  // Whole windows of kTile entries: padding far away and massless, as the pair loop's. The
+  // sums need no zeroing: each chunk clears its own.
+  const size_t entries = static_cast<size_t>(std::max<std::int64_t>(n, kTile));
   constexpr double kFar = 1e30;
-  std::vector<double> x0(entries, kFar), x1(entries, kFar), x2(entries, kFar), m(entries, 0.0),
-      sum(entries, 0.0);
-  const auto px = P.x.pointers();
   constexpr bool z = Kernel::dimension == 3;
+  for (std::vector<double>* field : {&A.x0, &A.x1, &A.m, &A.sum}) field->resize(entries);
+  if constexpr (z) A.x2.resize(entries);
+  for (size_t k = static_cast<size_t>(n); k < entries; ++k) {
+    A.x0[k] = A.x1[k] = kFar, A.m[k] = 0.0;
+    if constexpr (z) A.x2[k] = kFar;
+  }
+  double *x0 = A.x0.data(), *x1 = A.x1.data(), *x2 = z ? A.x2.data() : nullptr, *m = A.m.data();
+  const auto px = P.x.pointers();
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[static_cast<size_t>(k)];
     x0[k] = px[0][i], x1[k] = px[1][i], m[k] = P.mass[i];
     if constexpr (z) x2[k] = px[2][i];
   }
-  sumOverClusters(kernel, ranges.clusters(), x0.data(), x1.data(), x2.data(), m.data(), entries,
-                  sum.data());
+  const double* sum = A.sum.data();
+  sumOverClusters(kernel, ranges.clusters(), x0, x1, x2, m, static_cast<std::int64_t>(entries),
+                  A.sum.data());
   const double w0 = kernel.W(0.0);
   const size_t owned = P.owned();
 #pragma omp parallel for schedule(static)
@@ -102,17 +109,24 @@ void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& ke
 }  // namespace
 
 void summationDensity(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
-                      int dimension, std::uint32_t groupBit, bool quadricKernel) {
+                      int dimension, std::uint32_t groupBit, bool quadricKernel,
+                      SummationArrays& arrays) {
   if (quadricKernel) {
     if (dimension == 2) {
-      clusterDensity(P, ranges, QuadricKernel<2>(pair.h), groupBit);
+      clusterDensity(P, ranges, QuadricKernel<2>(pair.h), groupBit, arrays);
     } else {
-      clusterDensity(P, ranges, QuadricKernel<3>(pair.h), groupBit);
+      clusterDensity(P, ranges, QuadricKernel<3>(pair.h), groupBit, arrays);
     }
     return;
   }
   withKernel(pair.kernel, dimension, pair.h,
-             [&](const auto& kernel) { clusterDensity(P, ranges, kernel, groupBit); });
+             [&](const auto& kernel) { clusterDensity(P, ranges, kernel, groupBit, arrays); });
+}
+
+void summationDensity(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
+                      int dimension, std::uint32_t groupBit, bool quadricKernel) {
+  SummationArrays arrays;
+  summationDensity(P, ranges, pair, dimension, groupBit, quadricKernel, arrays);
 }
 
 }  // namespace sph

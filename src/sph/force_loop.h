@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
@@ -54,7 +55,16 @@ bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config
 void summationDensity(Particles& particles, const NeighborList& neighbors,
                       const PairSphParams& pair, int dimension, std::uint32_t groupBit,
                       bool quadricKernel = false);
-// The same over cluster pairs (all pairs of types interact), the sums vectorised.
+// The same over cluster pairs (all pairs of types interact), the sums vectorised. `arrays`
+// holds the sorted positions, masses and sums; a run keeps them from step to step so that
+// they are allocated once (fresh pages each step cost page faults and zeroing).
+struct SummationArrays {
+  std::vector<double> x0, x1, x2, m, sum;
+};
+void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
+                      int dimension, std::uint32_t groupBit, bool quadricKernel,
+                      SummationArrays& arrays);
+// With arrays of its own (tests, one-off evaluations).
 void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit, bool quadricKernel = false);
 
