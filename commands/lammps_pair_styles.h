@@ -44,6 +44,14 @@ inline PairSphParams lammpsPairBase() {
   return pair;
 }
 
+// What LAMMPS's fluid styles (sph/idealgas, sph/taitwater, sph/taitwater/morris) compute
+// besides their forces: P from `eos`, dρ/dt, and de/dt in the averaged form.
+inline void addLammpsFluid(PairSphParams& pair, const EosParams& eos) {
+  pair.lammps->eos = eos;
+  pair.lammps->continuity = true;
+  pair.lammps->averagedEnergy = true;
+}
+
 // Makes `pair` the scene's pair style under the name `style`, with these parts; their
 // pair_coeff lines come next.
 inline void selectLammpsPairStyle(System& s, const PairSphParams& pair, std::string style,

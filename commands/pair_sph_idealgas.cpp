@@ -12,9 +12,7 @@ constexpr double kGamma = 1.4;  // LAMMPS's P = 0.4 rho e
 void add(PairSphParams& pair, const Args&, size_t) {
   EosParams eos;
   eos.kind = EosKind::IdealGas, eos.gamma = kGamma;
-  pair.lammps->eos = eos;
-  pair.lammps->continuity = true;
-  pair.lammps->averagedEnergy = true;
+  addLammpsFluid(pair, eos);
   ArtificialViscosity viscosity;
   viscosity.localSoundSpeed = true;
   pair.artVisc = viscosity;

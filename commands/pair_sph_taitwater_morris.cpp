@@ -7,9 +7,7 @@ namespace sph::commands {
 
 namespace {
 void add(PairSphParams& pair, const Args&, size_t) {
-  pair.lammps->eos = EosParams{};  // Tait, gamma 7: B and rho0 from pair_coeff
-  pair.lammps->continuity = true;
-  pair.lammps->averagedEnergy = true;
+  addLammpsFluid(pair, EosParams{});  // Tait, gamma 7: B and rho0 from pair_coeff
   pair.laminarVisc = LaminarViscosity{0.0, true};
 }
 

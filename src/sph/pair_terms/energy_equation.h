@@ -14,9 +14,7 @@ struct EnergyTerm : PairTermBase {
   static constexpr const char* kName = "energy";
   static constexpr TermReads kReads{.velocity = true};
   static constexpr TermWrites kWrites{.energy = true};
-  static bool active(const PairTermSource& s) {
-    return s.config.energy || (s.pair.lammps && s.pair.lammps->averagedEnergy);
-  }
+  static bool active(const PairTermSource& s) { return s.config.energy || averaged(s); }
 
   // The weights of a's and b's P/ρ², and 0 for both when off: the energy shares are sums of
   // terms, so an off term must add exact zeros.
