@@ -5,6 +5,7 @@
 // (pair_sph_*.cpp) defines it next to the style's entry.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -65,13 +66,19 @@ inline void selectLammpsPairStyle(System& s, const PairSphParams& pair, std::str
 
 // `value`, the coefficient that word i gives, must equal what an earlier pair_coeff set
 // (`earlier`, 0 when none has): sph has one kernel and one set of terms for all type pairs.
+// The values are compared as sph keeps them; the message shows them as the script wrote them
+// (`shownEarlier`, `shownValue`) where sph keeps them converted.
 inline void requireSameCoefficient(const Args& args, size_t i, const char* name, double earlier,
-                                   double value) {
+                                   double value, double shownEarlier, double shownValue) {
   if (earlier != 0.0 && earlier != value) {
     args.failWith(i, fmt::format("sph keeps one {} for all pairs of types: an earlier pair_coeff "
-                                 "gave {}, this one {}",
-                                 name, earlier, value));
+                                 "gave {:.15g}, this one {:.15g}",
+                                 name, shownEarlier, shownValue));
   }
+}
+inline void requireSameCoefficient(const Args& args, size_t i, const char* name, double earlier,
+                                   double value) {
+  requireSameCoefficient(args, i, name, earlier, value, earlier, value);
 }
 
 // Words first and first + 1 are Tait's rho0 and c0 (sph/taitwater, sph/taitwater/morris):
@@ -81,7 +88,8 @@ inline void taitCoefficients(PairSphParams& pair, const Args& args, size_t first
   const double c0 = args.positiveReal(first + 1, "c0, the sound speed in m/s (> 0)");
   EosParams& eos = *pair.lammps->eos;
   requireSameCoefficient(args, first, "reference density rho0", eos.rho0, rho0);
-  requireSameCoefficient(args, first + 1, "Tait coefficient B", eos.B, c0 * c0 * rho0 / 7.0);
+  requireSameCoefficient(args, first + 1, "sound speed c0", eos.B, c0 * c0 * rho0 / 7.0,
+                         std::sqrt(7.0 * eos.B / rho0), c0);
   eos.rho0 = rho0;
   eos.B = c0 * c0 * rho0 / 7.0;
 }

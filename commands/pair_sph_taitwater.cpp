@@ -20,8 +20,8 @@ void coefficients(PairSphParams& pair, const Args& args, size_t first) {
   const double alpha =
       args.nonNegativeReal(first + 2, "alpha, LAMMPS's artificial viscosity (>= 0)");
   const double support = lammpsSupport(pair, args, first + 3);
-  requireSameCoefficient(args, first + 1, "sound speed c0", pair.artVisc->soundSpeed, c0);
-  requireSameCoefficient(args, first + 2, "artificial viscosity", pair.artVisc->alpha, 2.0 * alpha);
+  requireSameCoefficient(args, first + 2, "artificial viscosity", pair.artVisc->alpha, 2.0 * alpha,
+                         0.5 * pair.artVisc->alpha, alpha);
   pair.artVisc->soundSpeed = c0;
   pair.artVisc->alpha = 2.0 * alpha;
   pair.artVisc->eta2 = 0.01 * support * support;

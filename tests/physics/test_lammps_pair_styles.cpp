@@ -164,6 +164,42 @@ TEST_CASE("LAMMPS's pair styles refuse what sph cannot map, with one ERROR each"
   CHECK(t.errorOf("run 0") ==
         "ERROR: run: pair_style hybrid/overlay has no pair_coeff for sph/idealgas yet (help "
         "pair_style sph/idealgas) (in.test:1)");
+  // Each style alone: its pair_style words and its pair_coeff words.
+  TestSession u;
+  REQUIRE_FALSE(
+      u.run("dimension 2\nregion box block 0 4 0 4 -0.5 0.5 units box\ncreate_box 1 box\n"));
+  CHECK(u.errorOf("pair_style sph/rhosum") ==
+        "ERROR: pair_style sph/rhosum: expected N (then pair_coeff I J h), got 0 arguments "
+        "(in.test:1)");
+  CHECK(u.errorOf("pair_style sph/rhosum -1") ==
+        "ERROR: pair_style sph/rhosum: expected N, the steps between density summations (0: "
+        "never, as LAMMPS), got '-1' (in.test:1)");
+  CHECK(u.errorOf("pair_style sph/taitwater 1") ==
+        "ERROR: pair_style sph/taitwater: expected no arguments (the coefficients go to "
+        "pair_coeff I J rho0 c0 alpha h), got 1 argument (unexpected '1') (in.test:1)");
+  REQUIRE_FALSE(u.run("pair_style sph/taitwater\n"));
+  CHECK(u.errorOf("pair_coeff * * 1000 10 1") ==
+        "ERROR: pair_coeff: expected rho0 c0 alpha h after I J (pair_coeff I J rho0 c0 alpha h), "
+        "got 3 arguments (in.test:1)");
+  CHECK(u.errorOf("pair_coeff * * 0 10 1 0.03") ==
+        "ERROR: pair_coeff: expected rho0, the reference density in kg/m^3 (> 0), got '0' "
+        "(in.test:1)");
+  REQUIRE_FALSE(u.run("pair_style sph/taitwater/morris\n"));
+  CHECK(u.errorOf("pair_coeff * * 1000 10 -1 0.03") ==
+        "ERROR: pair_coeff: expected viscosity, the dynamic viscosity in Pa s (> 0), got '-1' "
+        "(in.test:1)");
+  REQUIRE_FALSE(u.run("pair_style sph/idealgas\npair_coeff * * 0.5 0.03\n"));
+  CHECK(u.errorOf("pair_coeff * * 0.6 0.03") ==
+        "ERROR: pair_coeff: sph keeps one artificial viscosity for all pairs of types: an "
+        "earlier pair_coeff gave 0.5, this one 0.6 (in.test:1)");
+  REQUIRE_FALSE(u.run("pair_style sph/taitwater\npair_coeff * * 1000 10 1 0.03\n"));
+  CHECK(u.errorOf("pair_coeff * * 1000 12 1 0.03") ==
+        "ERROR: pair_coeff: sph keeps one sound speed c0 for all pairs of types: an earlier "
+        "pair_coeff gave 10, this one 12 (in.test:1)");
+  CHECK(u.errorOf("pair_coeff * * 1000 10 0.5 0.03") ==
+        "ERROR: pair_coeff: sph keeps one artificial viscosity for all pairs of types: an "
+        "earlier pair_coeff gave 1, this one 0.5 (in.test:1)");
+
   REQUIRE_FALSE(t.run("pair_coeff * * sph/idealgas 0.75 0.5\n"));
   CHECK(t.session().system().pair->describe() ==
         "lucy 0.25 artVisc 1.267731382092775 0 (c_a + c_b)/2 0.0025 lammps pressure idealgas "
