@@ -11,10 +11,23 @@
 
 #include "app/registry.h"
 #include "app/session.h"
+#include "commands/scene_args.h"
 #include "shell/args.h"
 #include "sph/pair_sph_params.h"
 
 namespace sph::commands {
+
+// The pairs of types a pair_coeff line names: I and J.
+struct CoeffTypes {
+  IntRange i, j;
+  int ntypes = 0;
+  template <typename F>
+  void forEach(F&& f) const {
+    for (std::int64_t a = i.lo; a <= i.hi; ++a) {
+      for (std::int64_t b = j.lo; b <= j.hi; ++b) f(static_cast<int>(a), static_cast<int>(b));
+    }
+  }
+};
 
 struct LammpsPairPart {
   const char* name;        // as pair_style names it: "sph/rhosum"
@@ -22,8 +35,9 @@ struct LammpsPairPart {
   const char* coeffWords;  // its pair_coeff words after I J (and the name in hybrid): "D h"
   // Adds the part from its pair_style words args[first], args[first + 1], ...
   void (*add)(PairSphParams& pair, const Args& args, size_t first);
-  // Reads its pair_coeff words from args[first]; changes `pair` only when all are valid.
-  void (*coeff)(PairSphParams& pair, const Args& args, size_t first);
+  // Reads its pair_coeff words from args[first], for the pairs of `types`; changes `pair` only
+  // when all are valid.
+  void (*coeff)(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes& types);
 };
 
 const LammpsPairPart& rhosumPart();
@@ -115,10 +129,14 @@ inline void runLammpsPart(Session& session, const Args& args, const LammpsPairPa
 }
 
 // pair_coeff I J COEFFICIENTS for the part alone.
+inline CoeffTypes coeffTypes(const System& s, const Args& args) {
+  return {typeRange(args, 1, s.ntypes), typeRange(args, 2, s.ntypes), s.ntypes};
+}
+
 inline bool coeffLammpsPart(Session& session, const Args& args, const LammpsPairPart& part) {
   System& s = session.system();
   PairSphParams pair = *s.pair;
-  part.coeff(pair, args, 3);
+  part.coeff(pair, args, 3, coeffTypes(s, args));
   s.pair = pair;
   s.pairParts.front().coefficients = true;
   return true;
@@ -206,7 +224,7 @@ inline bool coeffLammpsParts(Session& session, const Args& args) {
   for (auto& part : s.pairParts) {
     if (part.name != name) continue;
     PairSphParams pair = *s.pair;
-    findLammpsPart(name)->coeff(pair, args, 4);
+    findLammpsPart(name)->coeff(pair, args, 4, coeffTypes(s, args));
     s.pair = pair;
     part.coefficients = true;
     return true;

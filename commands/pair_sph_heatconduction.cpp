@@ -10,7 +10,7 @@ void add(PairSphParams& pair, const Args&, size_t) {
 }
 
 // D h: LAMMPS's diffusion coefficient and kernel support h = 2 H.
-void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 2, heatConductionPart());
   const double D = args.positiveReal(first, "D, the heat diffusion coefficient in m^2/s (> 0)");
   const double support = lammpsSupport(pair, args, first + 1);

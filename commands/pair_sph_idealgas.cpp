@@ -22,7 +22,7 @@ void add(PairSphParams& pair, const Args&, size_t) {
 // rho_b) with mu = h v.r/(r^2 + 0.01 h^2) and c = sqrt(0.4 e); sph's c is the ideal gas's
 // sqrt(1.4 * 0.4 e) and its mu has H = h/2, so its alpha is 2 alpha_LAMMPS/sqrt(1.4) and its
 // eta^2 0.01 h^2.
-void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 2, idealGasPart());
   const double alpha =
       args.nonNegativeReal(first, "viscosity, LAMMPS's artificial viscosity alpha (>= 0)");

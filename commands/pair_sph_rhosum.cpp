@@ -11,10 +11,11 @@ void add(PairSphParams& pair, const Args& args, size_t first) {
   if (every > 0) pair.lammps->summationEvery = static_cast<int>(every);
 }
 
-// h: the kernel support.
-void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+// h: the kernel support. The types are those the sum is over.
+void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes& types) {
   expectCoeffCount(args, first, 1, rhosumPart());
   pair.h = 0.5 * lammpsSupport(pair, args, first);
+  types.forEach([&](int i, int j) { pair.lammps->summationPairs.add(types.ntypes, i, j); });
 }
 }  // namespace
 
@@ -28,15 +29,19 @@ Entry pairSphRhosumEntry() {
       "LAMMPS's SPH summation density (quadric kernel)",
       "pair_style sph/rhosum N, then pair_coeff I J h",
       R"help(LAMMPS's pair style sph/rhosum (its SPH package): every N steps, before the
-forces, each particle's density becomes the kernel sum
-  rho_a = sum_b m_b W_ab   (b = a included)
-as sph's fix sph/density/summation every N over all particles, but with LAMMPS's kernel for
-it: not Lucy's but the quadric W = sigma/h^d (1 - r^2/h^2)^4 of support h (sigma = 5/pi in
-2D, 2.1541870227 in 3D). N = 0 never sums (LAMMPS's default). It gives no forces: LAMMPS
-scripts combine it with sph/idealgas or sph/taitwater in pair_style hybrid/overlay.
+forces, the density of each particle of the types its pair_coeff names becomes the kernel sum
+  rho_a = sum_b m_b W_ab   (b = a included, b of those types only)
+as sph's fix sph/density/summation every N, but with LAMMPS's kernel for it: not Lucy's but
+the quadric W = sigma/h^d (1 - r^2/h^2)^4 of support h (sigma = 5/pi in 2D, 2.1541870227 in
+3D). N = 0 never sums (LAMMPS's default). It gives no forces: LAMMPS scripts combine it with
+sph/idealgas or sph/taitwater in pair_style hybrid/overlay.
 
 pair_coeff I J h
   h   LAMMPS's h: the kernel's support in m, twice sph's H (the same for every style)
+The types of the pairs named are the ones summed, as in LAMMPS, where hybrid/overlay gives
+each style the pairs of its pair_coeff lines: with pair_coeff 1 1 sph/rhosum, type 1 (water)
+sums over type 1 and the other types (walls) keep the density their fix integrates. The
+pairs must be every pair within those types (1 1, 2 2 and 1 2; not 1 1 and 2 2 alone).
 
 Example (LAMMPS's examples/PACKAGES/sph/shock_tube):
   pair_style hybrid/overlay sph/rhosum 1 sph/idealgas

@@ -13,7 +13,7 @@ void add(PairSphParams& pair, const Args&, size_t) {
 // rho0 c0 alpha h. LAMMPS's B = c0^2 rho0/7 and Pi = -alpha (c0_a + c0_b) mu/(rho_a + rho_b)
 // with mu = h v.r/(r^2 + 0.01 h^2): sph's artVisc with CAB = c0, alpha 2 alpha_LAMMPS (its mu
 // has H = h/2) and eta^2 0.01 h^2.
-void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 4, taitWaterPart());
   taitCoefficients(pair, args, first);
   const double c0 = args.positiveReal(first + 1, "c0, the sound speed in m/s (> 0)");

@@ -12,7 +12,7 @@ void add(PairSphParams& pair, const Args&, size_t) {
 }
 
 // rho0 c0 mu h. LAMMPS's B = c0^2 rho0/7; mu is the dynamic viscosity.
-void coefficients(PairSphParams& pair, const Args& args, size_t first) {
+void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 4, taitWaterMorrisPart());
   const double mu = args.positiveReal(first + 2, "viscosity, the dynamic viscosity in Pa s (> 0)");
   const double support = lammpsSupport(pair, args, first + 3);

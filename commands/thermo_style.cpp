@@ -98,6 +98,11 @@ Styles:
             styles
     etotal  ke + pe (J)
     vol     the box's volume (m^3), its area in 2D (m^2)
+    press   the pressure (Pa) as LAMMPS's compute pressure: (sum m v^2 + W)/(d vol), with
+            W = sum over pairs of x_ab . f_ab, the pair forces' virial (fixes add none). The
+            run computes W, one more pass over the pairs, at the steps that print thermo
+            when a column or a v_NAME column's variable names press; elsewhere press is an
+            error
     v_NAME  an equal-style variable, evaluated when printed (an undefined variable is an
             error then)
     c_ID    a compute that gives one number (compute ID G reduce ...); it must exist now

@@ -115,7 +115,11 @@ std::optional<double> SessionExpressionHost::keyword(const std::string& name) {
     if (const auto value = fix->scalar(session_.system())) return *value;
     throw ExpressionError(fmt::format("fix '{}' ({}) gives no number", id, name), 0);
   }
-  return thermoKeyword(session_.system(), RunStats{}, name);
+  try {
+    return thermoKeyword(session_.system(), RunStats{}, name);
+  } catch (const RunError& e) {
+    throw ExpressionError(e.what(), 0);
+  }
 }
 
 std::uint32_t SessionExpressionHost::groupBit(const std::string& group) const {

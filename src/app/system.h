@@ -67,6 +67,13 @@ struct System {
   double time = 0.0;
   double dt = 1e-8;                // LAMMPS's default for units si; scenes set their own
   std::int64_t lostParticles = 0;  // dropped under thermo_modify lost ignore
+  // The pair forces' virial Σ_pairs x_ab·f_ab (all ranks) of the forces of step `step`, for
+  // thermo press: a run computes it where its thermo output asks for it.
+  struct PairVirial {
+    std::int64_t step = -1;
+    double value = 0.0;
+  };
+  PairVirial pairVirial;
 
   // The scene's dimension, for the particle store too (which then holds no z in 2D).
   void setDimension(int d) {

@@ -17,8 +17,13 @@ std::string FixSphDensityKernelSum::describe() const {
       break;
     case Kind::Shepard:
       return fmt::format("sph/density/corr shepard every {}", every_);
-    case Kind::LammpsQuadric:
-      return fmt::format("sph/density/summation quadric every {}", every_);
+    case Kind::LammpsQuadric: {
+      std::string types;
+      for (size_t t = 1; t < types_.size(); ++t) {
+        if (types_[t]) types += fmt::format("{}{}", types.empty() ? " over types " : " ", t);
+      }
+      return fmt::format("sph/density/summation quadric every {}{}", every_, types);
+    }
   }
   return fmt::format("sph/density/summation every {}", every_);
 }
@@ -36,10 +41,10 @@ void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   const bool quadric = kind_ == Kind::LammpsQuadric;
   if (kind_ != Kind::Shepard && context.clusters) {
     summationDensity(P, *context.clusters, context.pair(), context.dimension(), groupBit(), quadric,
-                     arrays_);
+                     arrays_, types_);
   } else if (kind_ != Kind::Shepard) {
-    summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit(),
-                     quadric);
+    summationDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit(), quadric,
+                     types_);
   } else {
     shepardDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
   }

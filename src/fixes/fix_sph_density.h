@@ -20,8 +20,13 @@ class FixSphDensityContinuity : public Fix {
 class FixSphDensityKernelSum : public Fix {
  public:
   enum class Kind { Summation, Shepard, LammpsQuadric };
-  FixSphDensityKernelSum(std::string id, std::string group, std::uint32_t bit, Kind kind, int every)
-      : Fix(std::move(id), std::move(group), bit), kind_(kind), every_(every) {}
+  // `types` (TypePairs::types(), empty for all): the types summed, over partners of them only.
+  FixSphDensityKernelSum(std::string id, std::string group, std::uint32_t bit, Kind kind, int every,
+                         std::vector<std::uint8_t> types = {})
+      : Fix(std::move(id), std::move(group), bit),
+        kind_(kind),
+        every_(every),
+        types_(std::move(types)) {}
   std::string style() const override {
     return kind_ == Kind::Shepard ? "sph/density/corr" : "sph/density/summation";
   }
@@ -32,6 +37,7 @@ class FixSphDensityKernelSum : public Fix {
  private:
   Kind kind_;
   int every_;
+  std::vector<std::uint8_t> types_;
   SummationArrays arrays_;  // kept from step to step
 };
 

@@ -11,6 +11,7 @@
 #include "app/system.h"
 #include "core/error.h"
 #include "core/expression.h"
+#include "core/variables.h"
 #include "parallel/communicator.h"
 
 namespace sph {
@@ -18,7 +19,7 @@ namespace sph {
 namespace {
 const std::vector<std::string_view> kKeywords = {
     "step", "time",  "dt",  "atoms", "ke",   "rhomin", "rhomax", "pmin", "pmax",
-    "vmax", "neigh", "cpu", "tps",   "temp", "pe",     "etotal", "vol"};
+    "vmax", "neigh", "cpu", "tps",   "temp", "pe",     "etotal", "vol",  "press"};
 
 // Boltzmann's constant in SI units (J/K), exact since 2019, as LAMMPS's units si.
 constexpr double kBoltzmann = 1.380649e-23;
@@ -155,6 +156,18 @@ std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
     const double kB = system.units == "lj" ? 1.0 : kBoltzmann;  // LAMMPS's lj: k_B = 1
     return dof > 0.0 ? 2.0 * kineticEnergy(P) / (dof * kB) : 0.0;
   }
+  if (name == "press") {
+    // LAMMPS's compute pressure: P = (Σ m v² + Σ_pairs x_ab·f_ab)/(d V), the kinetic part
+    // and the pair forces' virial (sph's fixes, as LAMMPS's by default, add none).
+    if (system.pairVirial.step != system.step || !system.box.defined) {
+      throw RunError(
+          fmt::format("the pair forces' virial, which press needs, is computed only at the "
+                      "steps whose thermo output asks for press; step {} has none",
+                      system.step));
+    }
+    const double volume = *thermoKeyword(system, stats, "vol");
+    return (2.0 * kineticEnergy(P) + system.pairVirial.value) / (system.dimension * volume);
+  }
   if (name == "vol") {
     // The box's volume, its area in 2D (as LAMMPS's vol).
     if (!system.box.defined) return 0.0;
@@ -170,6 +183,27 @@ std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
   if (name == "cpu") return stats.cpuSeconds;
   if (name == "tps") return stats.stepsPerSecond;
   return std::nullopt;
+}
+
+bool thermoUsesPress(const ThermoSettings& settings, const Variables& variables) {
+  const auto mentions = [](const std::string& text) {
+    for (size_t at = text.find("press"); at != std::string::npos; at = text.find("press", at + 1)) {
+      const auto word = [&](size_t i) {
+        return i < text.size() &&
+               (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_');
+      };
+      if ((at == 0 || !word(at - 1)) && !word(at + 5)) return true;
+    }
+    return false;
+  };
+  for (const std::string& column : settings.columns) {
+    if (column == "press") return true;
+    if (column.rfind("v_", 0) == 0) {
+      const Variable* v = variables.find(column.substr(2));
+      if (v && v->expression && mentions(v->text())) return true;
+    }
+  }
+  return false;
 }
 
 std::optional<ThermoFormat> parseThermoFormat(std::string_view format) {
@@ -221,7 +255,11 @@ bool ThermoOutput::extensive(const std::string& column) const {
 }
 
 double ThermoOutput::rawValue(const std::string& column) const {
-  if (auto v = thermoKeyword(system_, stats_, column)) return *v;
+  try {
+    if (auto v = thermoKeyword(system_, stats_, column)) return *v;
+  } catch (const RunError& e) {
+    throw RunError(fmt::format("thermo: {}: {}", column, e.what()));
+  }
   if (column.rfind("v_", 0) == 0) {
     try {
       return host_.variable(column.substr(2));

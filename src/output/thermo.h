@@ -11,7 +11,10 @@ namespace sph {
 struct System;
 class ExpressionHost;
 
-// The thermo keywords: step time dt atoms ke rhomin rhomax pmin pmax vmax neigh cpu tps.
+class Variables;
+
+// The thermo keywords: step time dt atoms ke rhomin rhomax pmin pmax vmax neigh cpu tps temp pe
+// etotal vol press.
 const std::vector<std::string_view>& thermoKeywordNames();
 bool isThermoKeyword(std::string_view name);
 // step, atoms and neigh are counts, printed with the integer format.
@@ -22,6 +25,11 @@ bool isIntegerThermoKeyword(std::string_view name);
 // a name that is not a keyword.
 std::optional<double> thermoKeyword(const System& system, const RunStats& stats,
                                     const std::string& name);
+
+// Whether thermo output asks for press (the pair forces' virial), as a column or in an
+// equal-style variable a v_NAME column names: the run then computes the virial at the steps
+// that print thermo.
+bool thermoUsesPress(const ThermoSettings& settings, const Variables& variables);
 
 // A printf conversion thermo_modify accepts: one %[flags][width][.precision] conversion,
 // integer (d i) or real (e E f F g G), with any text around it ("%%" for a percent sign).

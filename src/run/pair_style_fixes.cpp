@@ -14,7 +14,8 @@ std::vector<std::unique_ptr<Fix>> pairStyleFixes(const PairSphParams& pair) {
   // Summation first: the pressure is computed from the density it gives.
   if (x.summationEvery) {
     fixes.push_back(std::make_unique<FixSphDensityKernelSum>(
-        "pair_style", "all", kAll, FixSphDensityKernelSum::Kind::LammpsQuadric, *x.summationEvery));
+        "pair_style", "all", kAll, FixSphDensityKernelSum::Kind::LammpsQuadric, *x.summationEvery,
+        x.summationPairs.types()));
   }
   if (x.continuity)
     fixes.push_back(std::make_unique<FixSphDensityContinuity>("pair_style", "all", kAll));

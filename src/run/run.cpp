@@ -83,8 +83,12 @@ class Runner {
 
  private:
   void setup();
-  void computeForces(RunContext& context);
-  void step(RunContext& context);
+  // `virial`: also the pair forces' virial, for thermo press.
+  void computeForces(RunContext& context, bool virial);
+  // `output`: the step prints thermo.
+  void step(RunContext& context, bool output);
+  // Whether the step prints thermo (`last`: the run's last step).
+  bool thermoDue(std::int64_t step, bool last) const;
   // `force`: thermo whatever the step; `runStart`: the set-up output of a run (dump_modify
   // first).
   void output(bool force, bool runStart);
@@ -106,6 +110,7 @@ class Runner {
   RunStats stats_;
   Clock::time_point start_, lastProgress_;
   std::int64_t lastThermoStep_ = -1;
+  bool virialForThermo_ = false;  // thermo asks for press
 };
 
 void Runner::setup() {
@@ -127,28 +132,37 @@ void Runner::setup() {
                        config_.neighborList || config_.neighborsBeforeForces);
   neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
+  virialForThermo_ = thermoUsesPress(system_.thermo, session_.variables());
+}
+
+bool Runner::thermoDue(std::int64_t step, bool last) const {
+  const int every = system_.thermo.every;
+  return last || (every > 0 && step % every == 0);
 }
 
 // Density updates, equations of state, the pair loop and the post-force fixes.
-void Runner::computeForces(RunContext& context) {
+void Runner::computeForces(RunContext& context, bool virial) {
   Particles& P = system_.particles;
   const Communicator& comm = world();
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->preForce(context); });
   P.refreshGhosts();
+  double share = 0.0;
+  double* const w = virial ? &share : nullptr;
   if (neighbors_.pairsUseList()) {
     computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
-                      pairArrays_);
+                      pairArrays_, PairLoopPath::Compiled, w);
   } else {
     computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
-                      pairArrays_);
+                      pairArrays_, PairLoopPath::Compiled, w);
   }
+  if (virial) system_.pairVirial = {system_.step, comm.sum(share)};
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->postForce(context); });
 }
 
 // On several MPI ranks each check and fix hook that may fail in one subdomain is agreed on
 // (agreeOnFailure), so that every rank leaves a failing step at the same point.
-void Runner::step(RunContext& context) {
+void Runner::step(RunContext& context, bool output) {
   const Communicator& comm = world();
   rollback_.save(system_.particles, config_.evolveEnergy);
   for (Fix* fix : fixes_) {
@@ -179,7 +193,7 @@ void Runner::step(RunContext& context) {
   if (neighbors_.update(system_, comm.any(lost), beforeRebuild)) {
     rollback_.permute(neighbors_.lastPermutation());
   }
-  computeForces(context);
+  computeForces(context, output && virialForThermo_);
   for (Fix* fix : fixes_) {
     agreeOnFailure(comm, [&] { fix->finalIntegrate(context); });
   }
@@ -225,8 +239,7 @@ void Runner::output(bool force, bool runStart) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.cpuSeconds = seconds;
   stats_.neighborPairs = world().sum(neighbors_.candidatePairs());
-  const int every = system_.thermo.every;
-  if ((force || (every > 0 && system_.step % every == 0)) && lastThermoStep_ != system_.step) {
+  if (thermoDue(system_.step, force) && lastThermoStep_ != system_.step) {
     session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
     lastThermoStep_ = system_.step;
   }
@@ -265,7 +278,22 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
   // corrected state at the end of the last step they would differ, so a run that continues
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
-  if (!continuation_) computeForces(context);
+  if (!continuation_) {
+    computeForces(context, virialForThermo_);
+  } else if (virialForThermo_ && system_.pairVirial.step != system_.step) {
+    // The last run's forces are kept, but it printed no press at its end: the virial of the
+    // pair forces of this state, computed on a copy so that the kept forces stay.
+    Particles copy = system_.particles;
+    double share = 0.0;
+    if (neighbors_.pairsUseList()) {
+      computePairForces(copy, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
+                        pairArrays_, PairLoopPath::Compiled, &share);
+    } else {
+      computePairForces(copy, neighbors_.ranges(), *system_.pair, config_, system_.dimension,
+                        deltaP_, pairArrays_, PairLoopPath::Compiled, &share);
+    }
+    system_.pairVirial = {system_.step, world().sum(share)};
+  }
   for (Fix* fix : fixes_) fix->setup(context);
   Log& log = session_.log();
   ExpressionHost& host = session_.expressionHost();
@@ -310,7 +338,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     const std::int64_t stepBefore = system_.step;
     const double timeBefore = system_.time, dtBefore = system_.dt;
     try {
-      step(context);
+      step(context, thermoDue(system_.step + 1, lastChunk && k + 1 == steps));
     } catch (const RunError&) {
       log.clearProgress();
       rollback_.restore(system_.particles);

@@ -36,6 +36,16 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
     }
   }
   const PairSphParams& pair = *system.pair;
+  if (pair.lammps && pair.lammps->summationEvery) {
+    if (const auto missing = pair.lammps->summationPairs.missingWithin()) {
+      fail(
+          fmt::format("sph sums sph/rhosum's density over every pair within the types its "
+                      "pair_coeff names ({}), but none names {} {}: add pair_coeff {} {} "
+                      "sph/rhosum",
+                      pair.lammps->summationPairs.describe(), missing->first, missing->second,
+                      missing->first, missing->second));
+    }
+  }
   if (pair.tensCorr && !pair.tensCorr->deltaP && !system.lattice) {
     fail("tensCorr needs DELTAP (pair_style sph ... tensCorr EPSILON DELTAP) or a lattice");
   }

@@ -71,9 +71,15 @@ void sumOverClusters(const Kernel& kernel, const ClusterPairs& pairs, const doub
   }
 }
 
+// A particle of a type outside `types` (empty: all) enters massless, so that it adds to no
+// sum, and keeps its density.
 template <typename Kernel>
 void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& kernel,
-                    std::uint32_t groupBit, SummationArrays& A) {
+                    std::uint32_t groupBit, SummationArrays& A,
+                    const std::vector<std::uint8_t>& types) {
+  const auto summed = [&](std::uint32_t i) {
+    return types.empty() || types[static_cast<size_t>(P.type[i])] != 0;
+  };
   const std::vector<std::uint32_t>& order = ranges.order();
   const std::int64_t n = static_cast<std::int64_t>(P.size());
   // Whole windows of kTile entries: padding far away and massless, as the pair loop's. The
@@ -92,7 +98,7 @@ void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& ke
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[static_cast<size_t>(k)];
-    x0[k] = px[0][i], x1[k] = px[1][i], m[k] = P.mass[i];
+    x0[k] = px[0][i], x1[k] = px[1][i], m[k] = summed(i) ? P.mass[i] : 0.0;
     if constexpr (z) x2[k] = px[2][i];
   }
   const double* sum = A.sum.data();
@@ -103,24 +109,25 @@ void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& ke
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[static_cast<size_t>(k)];
-    if (i < owned && (P.groupMask[i] & groupBit)) P.rho[i] = P.mass[i] * w0 + sum[k];
+    if (i < owned && (P.groupMask[i] & groupBit) && summed(i)) P.rho[i] = P.mass[i] * w0 + sum[k];
   }
 }
 }  // namespace
 
 void summationDensity(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit, bool quadricKernel,
-                      SummationArrays& arrays) {
+                      SummationArrays& arrays, const std::vector<std::uint8_t>& types) {
   if (quadricKernel) {
     if (dimension == 2) {
-      clusterDensity(P, ranges, QuadricKernel<2>(pair.h), groupBit, arrays);
+      clusterDensity(P, ranges, QuadricKernel<2>(pair.h), groupBit, arrays, types);
     } else {
-      clusterDensity(P, ranges, QuadricKernel<3>(pair.h), groupBit, arrays);
+      clusterDensity(P, ranges, QuadricKernel<3>(pair.h), groupBit, arrays, types);
     }
     return;
   }
-  withKernel(pair.kernel, dimension, pair.h,
-             [&](const auto& kernel) { clusterDensity(P, ranges, kernel, groupBit, arrays); });
+  withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
+    clusterDensity(P, ranges, kernel, groupBit, arrays, types);
+  });
 }
 
 void summationDensity(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,

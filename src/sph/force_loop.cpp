@@ -16,17 +16,23 @@ namespace {
 // New densities of the group's owned particles from kernel sums over the list, self
 // included: Σ_b m_b W_ab, divided for Shepard by Σ_b (m_b/ρ_b) W_ab (only computed then).
 // All are computed from the old densities before any is replaced.
+// `types` (empty: all) restricts a and b to the types it marks.
 template <typename Kernel, bool Shepard>
-void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uint32_t groupBit) {
+void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uint32_t groupBit,
+                      const std::vector<std::uint8_t>& types = {}) {
   const Kernel kernel(h);
   const double w0 = kernel.W(0.0);
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   std::vector<double> rho(P.rho.begin(), P.rho.begin() + n);
+  const auto summed = [&](size_t i) {
+    return types.empty() || types[static_cast<size_t>(P.type[i])] != 0;
+  };
 #pragma omp parallel for schedule(dynamic, 128)
   for (std::int64_t a = 0; a < n; ++a) {
-    if (!(P.groupMask[a] & groupBit)) continue;
+    if (!(P.groupMask[a] & groupBit) || !summed(static_cast<size_t>(a))) continue;
     double m = P.mass[a] * w0, volume = Shepard ? P.mass[a] / P.rho[a] * w0 : 0.0;
     for (const std::uint32_t* it = list.begin(a); it != list.end(a); ++it) {
+      if (!summed(*it)) continue;
       const double w = kernel.W((P.x[a] - P.x[*it]).norm());
       m += P.mass[*it] * w;
       if constexpr (Shepard) volume += P.mass[*it] / P.rho[*it] * w;
@@ -41,13 +47,14 @@ namespace {
 // The loop for the scene's terms over either neighbour structure.
 void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ranges,
                 const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                double deltaP, PairArrays& arrays, PairLoopPath path) {
+                double deltaP, PairArrays& arrays, PairLoopPath path, double* virial) {
   const PairTermSource source{pair, config, dimension, deltaP};
   const unsigned terms = PairTermTypes::active(source);
   const bool generic = path == PairLoopPath::Generic || !isCompiled(terms);
   LoopData data{arrays, list, ranges, P, Reactions{}, terms, source};
-  // The generic loop reads every array (R = 0 where tensCorr is off).
-  const TermReads reads = PairTermTypes::reads(generic ? kAllTerms : terms);
+  // The generic loop, and the virial's pass with its terms, read every array (R = 0 where
+  // tensCorr is off).
+  const TermReads reads = PairTermTypes::reads(generic || virial ? kAllTerms : terms);
   PairArrays::Needs needs;
   needs.velocity = reads.velocity, needs.tensile = reads.tensileR;
   needs.soundSpeed = reads.soundSpeed, needs.volume = reads.volume;
@@ -86,6 +93,14 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     using Kernel = std::decay_t<decltype(kernel)>;
     const Traversal traversal = ranges ? Traversal::Clusters : Traversal::List;
     selectLoop<Kernel>(traversal, generic ? kGeneric : terms)(data);
+    if (!virial) return;
+    std::vector<double> half;
+    if (ranges) {
+      const std::vector<std::uint32_t>& order = ranges->order();
+      half.assign(P.size() + padding, 0.0);
+      for (size_t k = 0; k < P.size(); ++k) half[k] = order[k] < P.owned() ? 0.5 : 0.0;
+    }
+    *virial = selectVirial<Kernel>(traversal)(data, half.data());
   });
 }
 }  // namespace
@@ -111,14 +126,14 @@ bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config
 
 void computePairForces(Particles& P, const NeighborRanges& ranges, const PairSphParams& pair,
                        const PhysicsConfig& config, int dimension, double deltaP,
-                       PairArrays& arrays, PairLoopPath path) {
-  pairForces(P, nullptr, &ranges, pair, config, dimension, deltaP, arrays, path);
+                       PairArrays& arrays, PairLoopPath path, double* virial) {
+  pairForces(P, nullptr, &ranges, pair, config, dimension, deltaP, arrays, path, virial);
 }
 
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
                        const PhysicsConfig& config, int dimension, double deltaP,
-                       PairArrays& arrays, PairLoopPath path) {
-  pairForces(P, &list, nullptr, pair, config, dimension, deltaP, arrays, path);
+                       PairArrays& arrays, PairLoopPath path, double* virial) {
+  pairForces(P, &list, nullptr, pair, config, dimension, deltaP, arrays, path, virial);
 }
 
 void computePairForces(Particles& P, const NeighborList& list, const PairSphParams& pair,
@@ -128,17 +143,18 @@ void computePairForces(Particles& P, const NeighborList& list, const PairSphPara
 }
 
 void summationDensity(Particles& P, const NeighborList& list, const PairSphParams& pair,
-                      int dimension, std::uint32_t groupBit, bool quadricKernel) {
+                      int dimension, std::uint32_t groupBit, bool quadricKernel,
+                      const std::vector<std::uint8_t>& types) {
   if (quadricKernel) {
     if (dimension == 2) {
-      kernelSumDensity<QuadricKernel<2>, false>(P, list, pair.h, groupBit);
+      kernelSumDensity<QuadricKernel<2>, false>(P, list, pair.h, groupBit, types);
     } else {
-      kernelSumDensity<QuadricKernel<3>, false>(P, list, pair.h, groupBit);
+      kernelSumDensity<QuadricKernel<3>, false>(P, list, pair.h, groupBit, types);
     }
     return;
   }
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
-    kernelSumDensity<std::decay_t<decltype(kernel)>, false>(P, list, pair.h, groupBit);
+    kernelSumDensity<std::decay_t<decltype(kernel)>, false>(P, list, pair.h, groupBit, types);
   });
 }
 

@@ -28,15 +28,17 @@ enum class PairLoopPath { Compiled, Generic };
 // `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given). Reads x, v,
 // ρ, P, c, e and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
 // run keeps from step to step so that they are allocated once.
+// With `virial`, also this rank's share of the pair forces' virial Σ_pairs x_ab·f_ab (a second
+// pass over the pairs, for thermo press): each owned particle adds half of each of its pairs.
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP, PairArrays& arrays,
-                       PairLoopPath path = PairLoopPath::Compiled);
+                       PairLoopPath path = PairLoopPath::Compiled, double* virial = nullptr);
 // The same over cluster pairs instead of an index list (all type pairs interact).
 void computePairForces(Particles& particles, const NeighborRanges& ranges,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP, PairArrays& arrays,
-                       PairLoopPath path = PairLoopPath::Compiled);
+                       PairLoopPath path = PairLoopPath::Compiled, double* virial = nullptr);
 // The same with arrays of its own (tests, one-off evaluations).
 void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
@@ -51,10 +53,11 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension);
 
 // Summation density ρ_a = Σ_b m_b W_ab (self included), for owned particles in `groupBit`,
-// with the pair style's kernel or LAMMPS sph/rhosum's quadric one (QuadricKernel).
+// with the pair style's kernel or LAMMPS sph/rhosum's quadric one (QuadricKernel). `types`
+// (TypePairs::types(), empty for all) restricts both a and b to the types it marks.
 void summationDensity(Particles& particles, const NeighborList& neighbors,
                       const PairSphParams& pair, int dimension, std::uint32_t groupBit,
-                      bool quadricKernel = false);
+                      bool quadricKernel = false, const std::vector<std::uint8_t>& types = {});
 // The same over cluster pairs (all pairs of types interact), the sums vectorised. `arrays`
 // holds the sorted positions, masses and sums; a run keeps them from step to step so that
 // they are allocated once (fresh pages each step cost page faults and zeroing).
@@ -63,7 +66,7 @@ struct SummationArrays {
 };
 void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit, bool quadricKernel,
-                      SummationArrays& arrays);
+                      SummationArrays& arrays, const std::vector<std::uint8_t>& types = {});
 // With arrays of its own (tests, one-off evaluations).
 void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit, bool quadricKernel = false);

@@ -97,4 +97,18 @@ extern template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigne
 extern template LoopFunction selectLoop<LucyKernel<2>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
 
+// The pair forces' virial Σ_pairs x_ab·f_ab over the owned particles' pairs (each pair half
+// from either side), from the same arrays as the loop. `half` is 0.5 at the sorted positions
+// of owned particles and 0 elsewhere (the cluster traversal; the list one has owned centres
+// only).
+using VirialFunction = double (*)(const LoopData&, const double* half);
+template <typename Kernel>
+VirialFunction selectVirial(Traversal traversal);
+extern template VirialFunction selectVirial<WendlandKernel<2>>(Traversal);
+extern template VirialFunction selectVirial<WendlandKernel<3>>(Traversal);
+extern template VirialFunction selectVirial<CubicSplineKernel<2>>(Traversal);
+extern template VirialFunction selectVirial<CubicSplineKernel<3>>(Traversal);
+extern template VirialFunction selectVirial<LucyKernel<2>>(Traversal);
+extern template VirialFunction selectVirial<LucyKernel<3>>(Traversal);
+
 }  // namespace sph::pair_loop

@@ -4,4 +4,5 @@
 
 namespace sph::pair_loop {
 template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned);
+template VirialFunction selectVirial<CubicSplineKernel<3>>(Traversal);
 }  // namespace sph::pair_loop

@@ -245,6 +245,40 @@ class PairTerms {
     }
   }
 
+  // The pair's virial x_ab·f_ab, f_ab = m_a m_b s the force on a from b.
+  [[gnu::always_inline]] double virial(const Centre& a, std::int64_t b, bool valid) const {
+    const PairLane p = pieces(a, b, valid);
+    return a.mass * mass[b] * (p.dx0 * p.s0 + p.dx1 * p.s1 + (z ? p.dx2 * p.s2 : 0.0));
+  }
+
+  // Half the virial of each pair of the tiles of i-cluster c, for each of its particles that
+  // `half` marks (0.5 owned, 0 ghost), and with Newton's third law for each j particle too.
+  double clusterVirial(const ClusterPairs& pairs, const ClusterPairs::Chunk& chunk, std::uint32_t c,
+                       std::int64_t entries, const double* half) const {
+    const std::int64_t iStart = pairs.clusterStart(c);
+    double sum = 0.0;
+    for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+      const bool newton = t < pairs.newtonEnd(c);
+      const std::uint32_t j = chunk.tiles[t];
+      const std::int64_t start = pairs.clusterStart(j);
+      const std::int64_t window = std::min(start, entries - kTile);
+      const std::int64_t lo = start - window;
+      const std::int64_t hi = lo + (pairs.clusterStart(j + 1) - start);
+      for (unsigned m = chunk.reach[t]; m != 0; m &= m - 1) {
+        const std::int64_t a = iStart + std::countr_zero(m);
+        const Centre ca = centre(a);
+        const double halfA = half[a];
+#pragma omp simd simdlen(kTile) reduction(+ : sum)
+        for (std::int64_t k = 0; k < kTile; ++k) {
+          const std::int64_t b = window + k;
+          const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
+          sum += (halfA + (newton ? half[b] : 0.0)) * virial(ca, b, valid);
+        }
+      }
+    }
+    return sum;
+  }
+
   // Writes the sums of the owned particles among sorted positions s0 .. s1 - 1 (`order` maps
   // a sorted position to its particle; in place, the sums are f/m, dρ/dt, de/dt of P itself).
   void storeSorted(Particles& P, const std::uint32_t* order, std::int64_t s0, std::int64_t s1,
@@ -340,6 +374,52 @@ void clusterLoop(const LoopData& d) {
     }
     terms.storeSorted(d.P, order, s0, s1, out);
   }
+}
+
+// Σ_pairs x_ab·f_ab of the pair forces (the virial of LAMMPS's compute pressure), with the
+// generic loop's terms, so that no combination needs a second loop of its own. Each owned
+// particle adds half of each of its pairs: a pair across a periodic face or between two ranks,
+// which each side meets with the other's image, then counts once.
+template <typename Kernel>
+double listVirial(const LoopData& d, const double*) {
+  const PairTerms<Kernel, kGeneric> terms(d);
+  const NeighborList& list = *d.list;
+  const std::int64_t n = static_cast<std::int64_t>(d.P.owned());
+  double sum = 0.0;
+#pragma omp parallel for schedule(dynamic, 256) firstprivate(terms) reduction(+ : sum)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const std::uint32_t* neighbor = list.begin(a);
+    const std::int64_t count = list.end(a) - neighbor;
+    const auto ca = terms.centre(a);
+    double own = 0.0;
+#pragma omp simd reduction(+ : own)
+    for (std::int64_t k = 0; k < count; ++k) own += terms.virial(ca, neighbor[k], true);
+    sum += 0.5 * own;
+  }
+  return sum;
+}
+
+// `half`: 0.5 at the sorted positions of owned particles, 0 at ghosts and padding.
+template <typename Kernel>
+double clusterVirial(const LoopData& d, const double* half) {
+  const PairTerms<Kernel, kGeneric> terms(d);
+  const ClusterPairs& pairs = d.ranges->clusters();
+  const std::int64_t entries = d.A.view.entries;
+  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
+  double sum = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) firstprivate(terms) reduction(+ : sum)
+  for (std::int64_t k = 0; k < chunks; ++k) {
+    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(k)];
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      sum += terms.clusterVirial(pairs, chunk, c, entries, half);
+    }
+  }
+  return sum;
+}
+
+template <typename Kernel>
+VirialFunction selectVirial(Traversal traversal) {
+  return traversal == Traversal::Clusters ? &clusterVirial<Kernel> : &listVirial<Kernel>;
 }
 
 template <typename Kernel, Traversal T>

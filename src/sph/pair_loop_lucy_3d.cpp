@@ -4,4 +4,5 @@
 
 namespace sph::pair_loop {
 template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
+template VirialFunction selectVirial<LucyKernel<3>>(Traversal);
 }  // namespace sph::pair_loop

@@ -4,4 +4,5 @@
 
 namespace sph::pair_loop {
 template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);
+template VirialFunction selectVirial<WendlandKernel<2>>(Traversal);
 }  // namespace sph::pair_loop

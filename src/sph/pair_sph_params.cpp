@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace sph {
 
 const char* kernelName(KernelKind kernel) {
@@ -53,10 +55,62 @@ std::string extrasWords(const LammpsPairExtras& x, const char* separator) {
   if (x.eos) add("pressure " + eosWords(*x.eos));
   if (x.continuity) add("continuity");
   if (x.averagedEnergy) add("averaged energy");
-  if (x.summationEvery) add(fmt::format("quadric summation density every {}", *x.summationEvery));
+  if (x.summationEvery) {
+    const bool all = x.summationPairs.types().empty();
+    add(fmt::format("quadric summation density every {}{}", *x.summationEvery,
+                    all ? std::string() : " over types " + x.summationPairs.describe()));
+  }
   return out;
 }
 }  // namespace
+
+void TypePairs::add(int ntypesNow, int i, int j) {
+  if (ntypes != ntypesNow) {
+    ntypes = ntypesNow;
+    named.assign(static_cast<size_t>(ntypes + 1) * static_cast<size_t>(ntypes + 1), false);
+  }
+  const size_t n = static_cast<size_t>(ntypes + 1);
+  named[static_cast<size_t>(i) * n + static_cast<size_t>(j)] = true;
+  named[static_cast<size_t>(j) * n + static_cast<size_t>(i)] = true;
+}
+
+namespace {
+// in[t] = 1 where type t is in a named pair.
+std::vector<std::uint8_t> typesInPairs(const TypePairs& pairs) {
+  std::vector<std::uint8_t> in(static_cast<size_t>(pairs.ntypes + 1), 0);
+  for (int i = 1; i <= pairs.ntypes; ++i) {
+    for (int j = 1; j <= pairs.ntypes; ++j) in[static_cast<size_t>(i)] |= pairs.has(i, j) ? 1 : 0;
+  }
+  return in;
+}
+}  // namespace
+
+std::vector<std::uint8_t> TypePairs::types() const {
+  std::vector<std::uint8_t> in = typesInPairs(*this);
+  if (std::all_of(in.begin() + 1, in.end(), [](std::uint8_t t) { return t != 0; })) in.clear();
+  return in;
+}
+
+std::optional<std::pair<int, int>> TypePairs::missingWithin() const {
+  const std::vector<std::uint8_t> in = typesInPairs(*this);
+  for (int i = 1; i <= ntypes; ++i) {
+    for (int j = i; j <= ntypes; ++j) {
+      if (in[static_cast<size_t>(i)] && in[static_cast<size_t>(j)] && !has(i, j)) {
+        return std::pair{i, j};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::string TypePairs::describe() const {
+  const std::vector<std::uint8_t> in = typesInPairs(*this);
+  std::string out;
+  for (int t = 1; t <= ntypes; ++t) {
+    if (in[static_cast<size_t>(t)]) out += (out.empty() ? "" : " ") + std::to_string(t);
+  }
+  return out;
+}
 
 std::string LammpsPairExtras::describe() const {
   return "lammps " + extrasWords(*this, " ");

@@ -1,6 +1,8 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sph/equation_of_state.h"
@@ -54,6 +56,21 @@ struct HeatConduction {
   std::string explain() const;
 };
 
+// Pairs of particle types (1-based, symmetric) that a pair style's pair_coeff lines named.
+struct TypePairs {
+  int ntypes = 0;
+  std::vector<bool> named;  // named[I * (ntypes + 1) + J]
+  void add(int ntypesNow, int i, int j);
+  bool has(int i, int j) const {
+    return named[static_cast<size_t>(i) * static_cast<size_t>(ntypes + 1) + static_cast<size_t>(j)];
+  }
+  // types()[t] is 1 where type t is in a named pair (index 0 unused); empty when all types are.
+  std::vector<std::uint8_t> types() const;
+  // A pair of types that are each in a named pair but not named together, if any.
+  std::optional<std::pair<int, int>> missingWithin() const;
+  std::string describe() const;  // "1 2": the types of named pairs
+};
+
 // What a LAMMPS SPH pair style computes in its own pair loop besides the forces
 // (sph/idealgas, sph/taitwater, sph/rhosum, alone or in hybrid/overlay). sph computes each as
 // its fix would, for all particles (run/pair_style_fixes.h), so that the pair loop is sph's.
@@ -63,6 +80,10 @@ struct LammpsPairExtras {
   bool averagedEnergy = false;   // de/dt in LAMMPS's average form (pair_terms/energy_equation.h)
   // sph/rhosum N: ρ = Σ_b m_b W_ab every N steps, with LAMMPS's quadric kernel
   std::optional<int> summationEvery;
+  // Its pair_coeff's pairs of types: as LAMMPS's hybrid/overlay gives each style a neighbour
+  // list of its pairs only, a type outside them keeps its own density, and the sum over one
+  // within them counts only partners within them (water summed over water, walls integrated).
+  TypePairs summationPairs;
   bool empty() const { return !eos && !continuity && !averagedEnergy && !summationEvery; }
   std::string describe() const;
   std::string explain() const;

@@ -40,9 +40,9 @@ TEST_CASE("output commands give one exact ERROR line each", "[output]") {
        "thermo_style: expected nothing after one, got 1 argument (unexpected 'step')"},
       {"", "thermo_style custom",
        "thermo_style: expected at least one keyword after custom, got 0 arguments"},
-      {"", "thermo_style custom step press",
+      {"", "thermo_style custom step enthalpy",
        "thermo_style: expected a thermo keyword (step time dt atoms ke rhomin rhomax pmin pmax "
-       "vmax neigh cpu tps temp pe etotal vol), v_NAME, c_ID or f_ID, got 'press'"},
+       "vmax neigh cpu tps temp pe etotal vol press), v_NAME, c_ID or f_ID, got 'enthalpy'"},
       {"", "thermo_style custom v_a-b",
        "thermo_style: expected v_NAME with a variable name of letters, digits and _, got 'v_a-b'"},
       {"", "thermo_style custom step v_",

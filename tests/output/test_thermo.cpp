@@ -51,7 +51,10 @@ TEST_CASE("every thermo keyword has its value over the owned particles", "[outpu
       {"pe", 0},
       {"etotal", 25.25},
       {"vol", 1},
+      // LAMMPS's compute pressure: (Σ m v² + the pair virial)/(3 V)
+      {"press", (2 * 25.25 + 3.5) / 3.0},
   };
+  s.pairVirial = {7, 3.5};
   REQUIRE(table.size() == thermoKeywordNames().size());
   for (const auto& [name, value] : table) {
     INFO(name);
@@ -60,8 +63,13 @@ TEST_CASE("every thermo keyword has its value over the owned particles", "[outpu
     REQUIRE(v);
     CHECK(*v == Approx(value).epsilon(1e-14));
   }
-  CHECK_FALSE(thermoKeyword(s, stats, "press"));
-  CHECK_FALSE(isThermoKeyword("press"));
+  CHECK_FALSE(thermoKeyword(s, stats, "enthalpy"));
+  CHECK_FALSE(isThermoKeyword("enthalpy"));
+  // press needs the virial of this step's forces.
+  s.pairVirial.step = 6;
+  CHECK_THROWS_WITH(thermoKeyword(s, stats, "press"),
+                    "the pair forces' virial, which press needs, is computed only at the steps "
+                    "whose thermo output asks for press; step 7 has none");
   // compute_modify thermo_temp extra/dof 0: all 3 N degrees of freedom.
   s.thermo.extraDof = 0.0;
   CHECK(*thermoKeyword(s, stats, "temp") == Approx(2 * 25.25 / (9 * 1.380649e-23)));

@@ -132,6 +132,50 @@ TEST_CASE("sph/rhosum in hybrid/overlay sums LAMMPS's quadric kernel before the 
   CHECK(P.p[a] == Approx(0.4 * P.rho[a] * 0.5 / 0.2).epsilon(1e-14));
 }
 
+TEST_CASE("sph/rhosum sums only over the types its pair_coeff names, as LAMMPS's hybrid/overlay",
+          "[physics][lammps]") {
+  // Two particles of type 1 and one of type 2 (a wall particle) between them.
+  TestSession t;
+  const std::string h = std::to_string(kSupport);
+  REQUIRE_FALSE(
+      t.run("dimension 2\nboundary f f p\nregion box block -2 2 -2 2 -0.5 0.5 units box\n"
+            "create_box 2 box\n"
+            "create_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 0.3 0 0 units box\n"
+            "create_atoms 2 single 0.15 0.1 0 units box\n"
+            "mass 1 150\nmass 2 100\nset type 1 sph/rho 1000\nset type 2 sph/rho 1234\n"
+            "pair_style hybrid/overlay sph/rhosum 1 sph/taitwater\n"
+            "pair_coeff * * sph/taitwater 1000 10 1 " +
+            h + "\npair_coeff 1 1 sph/rhosum " + h + "\nthermo 0\nrun 0\n"));
+  const Particles& P = t.session().system().particles;
+  const double sigma = 1.5915494309189533576 / (kSupport * kSupport);
+  const double q = 1.0 - 0.09 / (kSupport * kSupport);
+  for (size_t i = 0; i < P.owned(); ++i) {
+    INFO("particle " << P.id[i]);
+    // Type 1 over type 1 only (the wall particle within reach adds nothing); type 2 keeps its
+    // own.
+    if (P.type[i] == 1) {
+      CHECK(P.rho[i] == Approx(150 * sigma * (1.0 + q * q * q * q)).epsilon(1e-14));
+    } else {
+      CHECK(P.rho[i] == 1234.0);
+    }
+  }
+  t.output();
+  REQUIRE_FALSE(t.run("info pairs\n"));
+  CHECK(t.output().find("quadric summation density every 1 over types 1") != std::string::npos);
+  // The pairs must close over their types: 1 1 and 2 2 without 1 2 is refused at the run.
+  TestSession u;
+  REQUIRE_FALSE(
+      u.run("dimension 2\nregion box block 0 4 0 4 -0.5 0.5 units box\ncreate_box 2 box\n"
+            "create_atoms 1 single 1 1 0 units box\nmass * 160\nset type 1 sph/rho 1000\n"
+            "pair_style hybrid/overlay sph/rhosum 1 sph/taitwater\n"
+            "pair_coeff * * sph/taitwater 1000 10 1 0.5\npair_coeff 1 1 sph/rhosum 0.5\n"
+            "pair_coeff 2 2 sph/rhosum 0.5\n"));
+  CHECK(u.errorOf("run 0") ==
+        "ERROR: run: sph sums sph/rhosum's density over every pair within the types its "
+        "pair_coeff names (1 2), but none names 1 2: add pair_coeff 1 2 sph/rhosum (in.test:1)");
+  REQUIRE_FALSE(u.run("pair_coeff 1 2 sph/rhosum 0.5\nthermo 0\nrun 0\n"));
+}
+
 TEST_CASE("LAMMPS's pair styles refuse what sph cannot map, with one ERROR each",
           "[commands][lammps]") {
   TestSession t;
