@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "core/error.h"
@@ -76,7 +78,19 @@ std::string substituteVariables(std::string_view line, const SubstitutionRules& 
 }
 
 std::string formatNumber(double value, const std::string& format) {
-  if (format.empty()) return fmt::format("{}", value);
+  if (format.empty()) {
+    // LAMMPS writes an equal-style variable's value with %.15g, so that a count computed in
+    // floating point, such as 15/dt = 49999.99999999999, substitutes as the count 50000 that
+    // its scripts expect (run ${nrun}). Only such a near-integer is rounded: any other value
+    // keeps the shortest text that reads back exactly.
+    const double whole = std::nearbyint(value);
+    if (whole != value && std::isfinite(value) && std::abs(value) < 1e15) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.15g", value);
+      if (std::strtod(text, nullptr) == whole) return fmt::format("{}", whole);
+    }
+    return fmt::format("{}", value);
+  }
   // Exactly one conversion: %[flags][width][.precision](e|E|f|F|g|G), nothing else but text.
   size_t i = format.find('%');
   const auto bad = [&] {

@@ -18,7 +18,9 @@ struct SubstitutionRules {
 std::string substituteVariables(std::string_view line, const SubstitutionRules& rules);
 
 // Formats a number with a user's printf-style format for one double ("%.3g", "%10.4f",
-// "%e"); an empty format gives the shortest text that reads back as the same number.
+// "%e"); an empty format gives the shortest text that reads back as the same number, except
+// that a value %.15g writes as an integer is that integer (LAMMPS's %.15g for ${name}: 15/dt
+// = 49999.99999999999 gives 50000).
 // Throws InputError when the format is not exactly one floating-point conversion.
 std::string formatNumber(double value, const std::string& format);
 

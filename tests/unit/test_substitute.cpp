@@ -50,6 +50,12 @@ TEST_CASE("bad substitutions point at the $", "[substitute]") {
 TEST_CASE("numbers are formatted shortest by default or with a printf format", "[substitute]") {
   CHECK(formatNumber(0.002, "") == "0.002");
   CHECK(formatNumber(1.0 / 3.0, "") == "0.3333333333333333");
+  // A count computed in floating point is the count, as LAMMPS's %.15g has it (its
+  // water_collapse.lmp runs 15/dt steps); nothing else is rounded.
+  CHECK(formatNumber(15.0 / (0.1 * 0.03 / 10.0), "") == "50000");
+  CHECK(formatNumber(-15.0 / (0.1 * 0.03 / 10.0), "") == "-50000");
+  CHECK(formatNumber(0.1 + 0.2, "") == "0.30000000000000004");
+  CHECK(formatNumber(3.0000000000001, "") == "3.0000000000001");
   CHECK(formatNumber(1e-3, "%.3e") == "1.000e-03");
   CHECK(formatNumber(3.14159, "%8.2f") == "    3.14");
   CHECK(formatNumber(42, "x=%g m") == "x=42 m");
