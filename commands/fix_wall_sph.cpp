@@ -33,9 +33,12 @@ Entry fixWallSphEntry() {
           "fix ID GROUP wall/sph xplane|yplane|zplane LO|NULL HI|NULL R0 D",
           R"help(Plane walls perpendicular to x, y or z at LO and/or HI (metres; NULL for none)
 that push particles closer than R0 away with the Monaghan-type repulsion (exponents 4 and 2)
-  a = D ((R0/r)^4 - (R0/r)^2) / r     for r < R0
+  a = D ((R0/r)^4 - (R0/r)^2) / r     for r < R0 (r at least 0.05 R0)
 per unit mass along the wall normal; D is in m^2/s^2 (about 5 g H for a water column of
-height H, or c0^2). A particle past a wall is pushed back as if at r = 0.05 R0.
+height H, or c0^2). As LIGGGHTS's fix wall/sph, the nearer plane pushes a particle away on
+the particle's own side of it: a plane inside the fluid holds back the fluid on both sides
+(a dam that unfix removes), and a particle that has passed a plane is pushed on, away from it
+(keep the time step short enough that none does: fix check/timestep/sph).
 
 Example:
   fix floor all wall/sph yplane 0 NULL 0.002 50)help",

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "run/run_context.h"
 
@@ -24,12 +26,16 @@ std::string FixWallSph::describe() const {
 }
 
 void FixWallSph::postForce(RunContext& context) {
+  constexpr double kFar = std::numeric_limits<double>::infinity();  // a NULL plane
   Particles& P = context.system.particles;
   for (size_t i = 0; i < P.owned(); ++i) {
     if (!(P.groupMask[i] & groupBit())) continue;
     const double x = P.x[i][axis_];
-    if (lo_) P.f[i][axis_] += P.mass[i] * wall_.acceleration(x - *lo_);
-    if (hi_) P.f[i][axis_] -= P.mass[i] * wall_.acceleration(*hi_ - x);
+    const double aboveLo = lo_ ? x - *lo_ : kFar, belowHi = hi_ ? *hi_ - x : kFar;
+    // The signed distance from the nearer plane, positive on its side towards +axis.
+    const double d = aboveLo < belowHi ? aboveLo : -belowHi;
+    if (d == 0.0) continue;  // on the plane: no side to push it to
+    P.f[i][axis_] += std::copysign(P.mass[i] * wall_.acceleration(std::abs(d)), d);
   }
 }
 

@@ -12,12 +12,15 @@ namespace sph {
 struct WallRepulsion {
   double r0 = 0.0;
   double D = 0.0;
-  // The acceleration magnitude at distance r (r is clamped to 0.05 r0 so a particle that
-  // has crossed the wall is pushed back hard but finitely).
+  // The acceleration magnitude at distance r (r is clamped to 0.05 r0 so that a particle at
+  // the wall is pushed hard but finitely).
   double acceleration(double r) const;
 };
 
-// fix wall/sph xplane|yplane|zplane LO|NULL HI|NULL R0 D.
+// fix wall/sph xplane|yplane|zplane LO|NULL HI|NULL R0 D. As LIGGGHTS's fix wall/sph, the
+// nearer plane pushes a particle within r0 of it away on the particle's own side: a plane
+// between two bodies of fluid holds both back (the dam of LIGGGHTS's SPH tutorial), and one
+// that a particle has passed pushes it on.
 class FixWallSph : public Fix {
  public:
   FixWallSph(std::string id, std::string group, std::uint32_t bit, int axis,
