@@ -45,7 +45,7 @@ OutputField parseDumpField(const Session& session, const Args& args, size_t i, b
     }
     return computeOutputField(id);
   }
-  if (const auto scaled = scaledCoordinateField(name)) return *scaled;
+  if (const auto coordinate = coordinateField(name)) return *coordinate;
   const ParticleFieldInfo* field = findParticleField(name);
   if (!field || (!vectors && field->components != 1)) {
     std::string names;
@@ -54,7 +54,7 @@ OutputField parseDumpField(const Session& session, const Args& args, size_t i, b
       if (!names.empty()) names += ' ';
       names += f.name;
     }
-    args.fail(i, fmt::format("a field ({} xs ys zs) or c_ID", names));
+    args.fail(i, fmt::format("a field ({} xs ys zs xu yu zu) or c_ID", names));
   }
   return particleOutputField(*field);
 }

@@ -13,15 +13,20 @@
 namespace sph::commands {
 
 namespace {
-// Puts x into [lo, hi) along the periodic axes; false when it is outside along another.
-bool placeInBox(Vec3& x, const Box& box, int dimension) {
+// Puts particle i into [lo, hi) along the periodic axes, counting the images it moved by;
+// false when it is outside along another.
+bool placeInBox(Particles& P, size_t i, const Box& box, int dimension) {
+  Vec3 x = P.x[i];
   for (int d = 0; d < std::min(dimension, 3); ++d) {
     if (box.periodic(d)) {
       const double L = box.hi[d] - box.lo[d];
-      x[d] -= std::floor((x[d] - box.lo[d]) / L) * L;
-      if (x[d] >= box.hi[d]) x[d] = box.lo[d];  // rounding just below lo
+      double images = std::floor((x[d] - box.lo[d]) / L);
+      x[d] -= images * L;
+      if (x[d] >= box.hi[d]) x[d] = box.lo[d], images += 1.0;  // rounding just below lo
+      P.image[static_cast<size_t>(d)][i] += static_cast<std::int32_t>(images);
     }
   }
+  P.x[i] = x;
   return box.inside(x, dimension);
 }
 
@@ -60,12 +65,11 @@ void run(Session& session, const Args& args) {
       args.failWith(
           1, fmt::format("{}: atom {} has a non-zero z or vz in a 2D scene", args[1], P.id[i]));
     }
-    Vec3 x = P.x[i];
-    if (!placeInBox(x, box, s.dimension)) {
+    if (!placeInBox(P, i, box, s.dimension)) {
+      const Vec3 x = P.x[i];
       args.failWith(1, fmt::format("{}: atom {} at ({}, {}, {}) is outside the box", args[1],
                                    P.id[i], x.x(), x.y(), x.z()));
     }
-    P.x[i] = x;
   }
   P.setDimension(s.dimension);  // the file gives 3 components; z is 0 in 2D (checked above)
   s.box = box;
@@ -90,12 +94,14 @@ place of create_box and create_atoms; the boundary and dimension commands come b
 Header: "N atoms", "T atom types", "XLO XHI xlo xhi", "YLO YHI ylo yhi", "ZLO ZHI zlo zhi"
 (missing bounds default to -0.5 0.5, as in LAMMPS). Sections:
   Masses            TYPE MASS (kg)
-  Atoms # sph       ID TYPE RHO ESPH CV X Y Z [IX IY IZ]  (LAMMPS's sph columns; CV and
-                    image flags are ignored; a trailing "# mass M" gives that particle's own
-                    mass, as write_data writes it)
+  Atoms # sph       ID TYPE RHO ESPH CV X Y Z [IX IY IZ]  (LAMMPS's sph columns; CV is
+                    ignored; IX IY IZ are the image counts, the dump fields ix iy iz; a
+                    trailing "# mass M" gives that particle's own mass, as write_data writes
+                    it)
   Velocities        ID VX VY VZ
 A particle's mass is its "# mass" if given, else its type's Masses value, else 0. Positions
-outside the box are wrapped along periodic axes and an error along the others; in 2D z
+outside the box are wrapped along periodic axes (their image counts follow) and an error
+along the others; in 2D z
 and vz must be 0. Comments and blank lines are allowed anywhere; errors name the line.
 
 Example:

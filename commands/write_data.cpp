@@ -46,7 +46,8 @@ atom_style sph, which read_data (sph's or LAMMPS's) reads back:
   N atoms / T atom types / xlo xhi / ylo yhi / zlo zhi
   Masses           TYPE MASS, when every type has a mass (the mass command's, else that of
                    its first particle)
-  Atoms # sph      ID TYPE RHO ESPH CV X Y Z, LAMMPS's column order, CV written as 1
+  Atoms # sph      ID TYPE RHO ESPH CV X Y Z IX IY IZ, LAMMPS's column order, CV written
+                   as 1, IX IY IZ the image counts (dump fields ix iy iz)
   Velocities       ID VX VY VZ
 sph keeps a mass per particle; a particle whose mass differs from its type's Masses value
 gets a trailing comment "# mass M", which LAMMPS ignores and sph's read_data uses. Numbers

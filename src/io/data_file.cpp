@@ -190,7 +190,8 @@ void Reader::atoms(const Line& section) {
     real(*line, 4, "a number (cv)");
     const Vec3 x(real(*line, 5, "a number (x)"), real(*line, 6, "a number (y)"),
                  real(*line, 7, "a number (z)"));
-    for (size_t i = 8; i < w.size(); ++i) integer(*line, i, "an integer image flag");
+    std::int64_t image[3] = {0, 0, 0};
+    for (size_t i = 8; i < w.size(); ++i) image[i - 8] = integer(*line, i, "an integer image flag");
     double mass = -1.0;
     const auto& c = line->comment;
     if (c.size() >= 2 && c[0] == "mass") {
@@ -205,6 +206,7 @@ void Reader::atoms(const Line& section) {
     }
     const size_t i = P.addOwned(id, t, x, 0.0, rho);
     P.e[i] = P.eHalf[i] = e;
+    for (size_t d = 0; d < 3; ++d) P.image[d][i] = static_cast<std::int32_t>(image[d]);
     particleMass_.push_back(mass);
   }
 }
@@ -365,8 +367,9 @@ void writeDataFile(const std::string& path, const std::string& title, const Box&
   }
   text += "\nAtoms # sph\n\n";
   for (size_t i = 0; i < P.owned(); ++i) {
-    text += fmt::format("{} {} {} {} 1 {} {} {}", P.id[i], P.type[i], number(P.rho[i]),
-                        number(P.e[i]), number(P.x[i].x()), number(P.x[i].y()), number(P.x[i].z()));
+    text += fmt::format("{} {} {} {} 1 {} {} {} {} {} {}", P.id[i], P.type[i], number(P.rho[i]),
+                        number(P.e[i]), number(P.x[i].x()), number(P.x[i].y()), number(P.x[i].z()),
+                        P.image[0][i], P.image[1][i], P.image[2][i]);
     if (masses.empty() || P.mass[i] != masses[P.type[i]]) {
       text += fmt::format(" # mass {}", number(P.mass[i]));
     }

@@ -14,7 +14,7 @@ namespace sph {
 // "LO HI xlo xhi" / "ylo yhi" / "zlo zhi"; then sections, each a keyword line, a blank line and
 // one line per entry:
 //   Masses            TYPE MASS                  (when every type has a mass)
-//   Atoms # sph       ID TYPE RHO ESPH CV X Y Z  (LAMMPS's atom_style sph columns)
+//   Atoms # sph       ID TYPE RHO ESPH CV X Y Z IX IY IZ  (LAMMPS's atom_style sph columns)
 //   Velocities        ID VX VY VZ
 // CV (heat capacity) is written as 1.0 and ignored on reading. sph stores a mass per particle
 // where LAMMPS's sph style takes it from Masses per type: a particle whose mass differs from
@@ -22,8 +22,8 @@ namespace sph {
 // ignores and sph reads back, so files written by sph round-trip exactly and still load in
 // LAMMPS. Numbers are written in the shortest form that reads back to the same double.
 //
-// Reading accepts comments (#) and blank lines anywhere, optional image flags after z
-// (ignored), header lines for bonds/angles/dihedrals/impropers with a count of 0, and
+// Reading accepts comments (#) and blank lines anywhere, image flags after z or none (0),
+// header lines for bonds/angles/dihedrals/impropers with a count of 0, and
 // "0 0 0 xy xz yz". Anything else is an error naming the file and the line.
 
 // What a data file holds.

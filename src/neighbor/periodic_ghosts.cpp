@@ -11,8 +11,10 @@ void wrapPeriodic(Particles& particles, const Box& box, int dimension) {
       if (!box.periodic(d)) continue;
       double& x = particles.x[i][d];
       if (x < box.lo[d] || x >= box.hi[d]) {
-        x -= std::floor((x - box.lo[d]) / length[d]) * length[d];
-        if (x >= box.hi[d]) x = box.lo[d];  // rounding at the upper face
+        double images = std::floor((x - box.lo[d]) / length[d]);
+        x -= images * length[d];
+        if (x >= box.hi[d]) x = box.lo[d], images += 1.0;  // rounding at the upper face
+        particles.image[static_cast<size_t>(d)][i] += static_cast<std::int32_t>(images);
       }
     }
   }

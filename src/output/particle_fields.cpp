@@ -43,6 +43,17 @@ ParticleFieldInfo vectorField(std::string_view name) {
           [](P& p, size_t i, int c, double v) { (p.*Member)[i][c] = v; }};
 }
 
+// The image count along axis C (an integer).
+template <int C>
+ParticleFieldInfo imageField(std::string_view name) {
+  return {name,
+          1,
+          true,
+          false,
+          [](const P& p, size_t i, int) { return static_cast<double>(p.image[C][i]); },
+          [](P& p, size_t i, int, double v) { p.image[C][i] = static_cast<std::int32_t>(v); }};
+}
+
 const std::vector<ParticleFieldInfo> kFields = {
     {"id", 1, true, true, [](const P& p, size_t i, int) { return static_cast<double>(p.id[i]); },
      [](P& p, size_t i, int, double v) { p.id[i] = static_cast<std::int64_t>(v); }},
@@ -69,6 +80,10 @@ const std::vector<ParticleFieldInfo> kFields = {
     scalarField<&P::soundSpeed>("soundSpeed", true),
     scalarField<&P::soundSpeed>("c", false),
     scalarField<&P::rho>("density", false),  // LIGGGHTS's name for rho
+    scalarField<&P::p>("q", false),          // LIGGGHTS's atom_style sph keeps the pressure in q
+    imageField<0>("ix"),
+    imageField<1>("iy"),
+    imageField<2>("iz"),
 };
 }  // namespace
 
@@ -99,12 +114,16 @@ OutputField computeOutputField(const std::string& computeId) {
   return OutputField{"c_" + computeId, nullptr, computeId};
 }
 
-std::optional<OutputField> scaledCoordinateField(std::string_view name) {
-  static constexpr std::string_view kNames[] = {"xs", "ys", "zs"};
+std::optional<OutputField> coordinateField(std::string_view name) {
+  static constexpr std::string_view kScaled[] = {"xs", "ys", "zs"},
+                                    kUnwrapped[] = {"xu", "yu", "zu"};
   for (int axis = 0; axis < 3; ++axis) {
-    if (name == kNames[axis]) {
-      return OutputField{std::string(name),
-                         findParticleField(std::string_view("xyz").substr(axis, 1)), "", axis};
+    for (const bool scaled : {true, false}) {
+      if (name != (scaled ? kScaled : kUnwrapped)[axis]) continue;
+      OutputField out{std::string(name), findParticleField(std::string_view("xyz").substr(axis, 1)),
+                      ""};
+      (scaled ? out.scaledAxis : out.unwrappedAxis) = axis;
+      return out;
     }
   }
   return std::nullopt;
@@ -118,6 +137,14 @@ std::vector<double> outputValues(const System& system, const OutputField& field)
     const double lo = system.box.lo[axis], length = system.box.hi[axis] - lo;
     std::vector<double> out(n);
     for (size_t i = 0; i < n; ++i) out[i] = (particles.x[i][axis] - lo) / length;
+    return out;
+  }
+  if (field.unwrappedAxis >= 0) {
+    const int axis = field.unwrappedAxis;
+    const double length = system.box.hi[axis] - system.box.lo[axis];
+    const std::vector<std::int32_t>& image = particles.image[static_cast<size_t>(axis)];
+    std::vector<double> out(n);
+    for (size_t i = 0; i < n; ++i) out[i] = particles.x[i][axis] + image[i] * length;
     return out;
   }
   if (field.field) {

@@ -25,7 +25,7 @@ struct ParticleFieldInfo {
 };
 
 // Every field, in a fixed order: id type mass x y z position vx vy vz velocity fx fy fz force
-// rho p e drho soundSpeed c.
+// rho p e drho soundSpeed c density q ix iy iz.
 const std::vector<ParticleFieldInfo>& particleFields();
 // The field called `name`, or nullptr.
 const ParticleFieldInfo* findParticleField(std::string_view name);
@@ -41,14 +41,17 @@ struct OutputField {
   // xs, ys, zs: component `scaledAxis` of x as a fraction of the box, (x - lo)/(hi - lo);
   // -1 otherwise.
   int scaledAxis = -1;
+  // xu, yu, zu: component `unwrappedAxis` of x unwrapped, x + image L; -1 otherwise.
+  int unwrappedAxis = -1;
   int components() const { return field ? field->components : 1; }
   bool integer() const { return field && field->integer; }
 };
 
 OutputField particleOutputField(const ParticleFieldInfo& field);
 OutputField computeOutputField(const std::string& computeId);
-// The scaled coordinate "xs", "ys" or "zs" (LAMMPS's names), or nullopt for another name.
-std::optional<OutputField> scaledCoordinateField(std::string_view name);
+// The scaled coordinate "xs", "ys" or "zs", or the unwrapped one "xu", "yu" or "zu" (LAMMPS's
+// names), or nullopt for another name.
+std::optional<OutputField> coordinateField(std::string_view name);
 
 // The values of `field` for every owned particle, components interleaved
 // (size owned() * components()). Throws RunError when a compute no longer exists or gives the

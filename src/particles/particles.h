@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,9 @@ class Particles {
   std::vector<std::uint32_t> groupMask;  // bit g set: member of group g (bit 0: all)
   VectorField x, v;
   std::vector<double> mass, rho, e;  // e: specific internal energy (J/kg)
+  // Image counts (LAMMPS's ix iy iz): how many times a particle has been wrapped through each
+  // periodic direction, + for the upper face, so that x + image L is its unwrapped position.
+  std::array<std::vector<std::int32_t>, 3> image;
   // Derived each step.
   VectorField f;                   // force (N), owned only meaningful
   std::vector<double> p;           // pressure from the equation of state
@@ -80,6 +84,7 @@ class Particles {
     f(id), f(type), f(groupMask);
     x.forEachComponent(f), v.forEachComponent(f);
     f(mass), f(rho), f(e);
+    f(image[0]), f(image[1]), f(image[2]);
     this->f.forEachComponent(f);
     f(p), f(drho), f(de), f(soundSpeed);
     vHalf.forEachComponent(f);

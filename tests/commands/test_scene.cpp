@@ -571,7 +571,7 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
     CHECK(Q.mass[i] == P.mass[i]);
     CHECK(Q.groupMask[i] == 1u);
   }
-  // The file is a LAMMPS one: header, Masses, "Atoms # sph" with 8 columns, Velocities.
+  // The file is a LAMMPS one: header, Masses, "Atoms # sph" with 11 columns, Velocities.
   std::ifstream in(file);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(text.find(fmt::format("\n{} atoms\n2 atom types\n", P.owned())) != std::string::npos);
@@ -585,10 +585,10 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
                          "0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n0 bonds\n\n"
                          "Masses\n\n1 0.5 # water\n\nAtoms # sph\n\n"
                          "# id type rho esph cv x y z\n"
-                         "7 1 1000 2 1 0.5 0.5 0.5 0 0 0\n"
+                         "7 1 1000 2 1 0.5 0.5 0.5 2 0 -1\n"
                          "3 1 998 0 1 0.25 0.5 0.75\n";
   TestSession h;
-  ok(h, "read_data " + hand + "\n");
+  ok(h, "boundary p f p\nread_data " + hand + "\n");
   const Particles& H = h.session().system().particles;
   REQUIRE(H.owned() == 2);
   CHECK(H.id[0] == 7);
@@ -596,6 +596,24 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
   CHECK(H.rho[1] == 998.0);
   CHECK(H.e[0] == 2.0);
   CHECK(H.x[1] == Vec3(0.25, 0.5, 0.75));
+  // Image flags: as given, and a position beyond a periodic face wrapped with its count.
+  CHECK(H.image[0][0] == 2);
+  CHECK(H.image[2][0] == -1);
+  CHECK(H.image[0][1] == 0);
+  const std::string wrapped = scratch("wrapped.data");
+  std::ofstream(wrapped) << "LAMMPS data file\n\n1 atoms\n1 atom types\n"
+                            "0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nMasses\n\n1 0.5\n\n"
+                            "Atoms # sph\n\n1 1 1000 0 1 2.25 0.5 -0.5 1 0 0\n";
+  TestSession w;
+  ok(w, "boundary p f p\nread_data " + wrapped + "\nwrite_data " + wrapped + "\n");
+  const Particles& W = w.session().system().particles;
+  CHECK(W.x[0] == Vec3(0.25, 0.5, 0.5));
+  CHECK(W.image[0][0] == 3);
+  CHECK(W.image[2][0] == -1);
+  std::ifstream back(wrapped);
+  const std::string written((std::istreambuf_iterator<char>(back)),
+                            std::istreambuf_iterator<char>());
+  CHECK(written.find("\n1 1 1000 0 1 0.25 0.5 0.5 3 0 -1\n") != std::string::npos);
 }
 
 TEST_CASE("pair_coeff switches on pairs of types symmetrically", "[scene]") {

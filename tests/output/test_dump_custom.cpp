@@ -122,8 +122,8 @@ TEST_CASE("dump custom writes LAMMPS's scaled coordinates xs ys zs", "[output]")
   System s;
   twoParticles(s);
   std::vector<OutputField> f = fields({"id"});
-  for (const char* name : {"xs", "ys", "zs"}) f.push_back(*scaledCoordinateField(name));
-  CHECK_FALSE(scaledCoordinateField("x"));
+  for (const char* name : {"xs", "ys", "zs"}) f.push_back(*coordinateField(name));
+  CHECK_FALSE(coordinateField("x"));
   const std::string snapshot = dumpCustomSnapshot(s, 1u, f);
   CHECK(snapshot.substr(snapshot.find("ITEM: ATOMS")) ==
         "ITEM: ATOMS id xs ys zs\n"

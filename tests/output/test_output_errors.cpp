@@ -15,10 +15,10 @@ struct BadLine {
 
 const char* kVtuFields =
     "a field (id type mass x y z position vx vy vz velocity fx fy fz force rho p e drho "
-    "soundSpeed c density xs ys zs) or c_ID";
+    "soundSpeed c density q ix iy iz xs ys zs xu yu zu) or c_ID";
 const char* kScalarFields =
-    "a field (id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density xs ys zs) "
-    "or c_ID";
+    "a field (id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density q ix iy iz "
+    "xs ys zs xu yu zu) or c_ID";
 }  // namespace
 
 TEST_CASE("output commands give one exact ERROR line each", "[output]") {

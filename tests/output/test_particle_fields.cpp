@@ -32,7 +32,9 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
       {"drho", {1, [](Particles& P, int) -> double& { return P.drho[1]; }}},
       {"soundSpeed", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
       {"c", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
+      {"q", {1, [](Particles& P, int) -> double& { return P.p[1]; }}},
   };
+  const std::map<std::string, int> images = {{"ix", 0}, {"iy", 1}, {"iz", 2}};
   std::set<std::string> listed;
   for (const ParticleFieldInfo& f : particleFields()) {
     const std::string name(f.name);
@@ -51,6 +53,15 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
       CHECK((name == "id" ? P.id[0] : P.type[0]) == 1);  // the other particle is untouched
       continue;
     }
+    if (images.count(name)) {
+      const size_t axis = static_cast<size_t>(images.at(name));
+      CHECK(f.integer);
+      f.set(P, 1, 0, -7);
+      CHECK(P.image[axis][1] == -7);
+      CHECK(f.get(P, 1, 0) == -7);
+      CHECK(P.image[axis][0] == 0);
+      continue;
+    }
     REQUIRE(members.count(name) == 1);
     const auto& [components, member] = members.at(name);
     CHECK_FALSE(f.integer);
@@ -62,7 +73,7 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
       CHECK(member(P, c) == -3.25 - c);
     }
   }
-  CHECK(listed.size() == members.size() + 2);
+  CHECK(listed.size() == members.size() + 2 + images.size());
   CHECK(findParticleField("velocity2") == nullptr);
   // The canonical fields cover the stored state once each.
   std::set<std::string> canonical;
@@ -72,7 +83,7 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
   CHECK(canonical == std::set<std::string>{"id", "type", "mass", "position", "velocity", "force",
                                            "rho", "p", "e", "drho", "soundSpeed"});
   CHECK(scalarParticleFieldNames() ==
-        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density");
+        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density q ix iy iz");
 }
 
 TEST_CASE("outputValues interleaves components of the owned particles only", "[output]") {

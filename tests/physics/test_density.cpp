@@ -1,11 +1,13 @@
 // Summation density on a lattice, and periodic images keeping every particle's neighbours.
 #include <catch2/catch.hpp>
+#include <map>
 
 #include "../commands/test_session.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "neighbor/periodic_ghosts.h"
 #include "neighbor/random_patch.h"
+#include "output/particle_fields.h"
 #include "scene_builder.h"
 #include "sph/force_loop.h"
 
@@ -57,6 +59,8 @@ TEST_CASE("a particle crossing a periodic face keeps its neighbours", "[physics]
       t.run("pair_style sph wendland 0.0013\nfix rho all sph/density/summation\n"
             "fix nve all nve/sph\ntimestep 5e-5\nthermo 0\nrun 1\n"));
   const double reference = s.particles.rho[0];
+  std::map<std::int64_t, Vec3> start;
+  for (size_t i = 0; i < s.particles.owned(); ++i) start[s.particles.id[i]] = s.particles.x[i];
   REQUIRE_FALSE(t.run("run 400\n"));  // 20 mm in x: every particle crosses the x face
   double lo = 1e300, hi = 0;
   for (size_t i = 0; i < s.particles.owned(); ++i) {
@@ -70,6 +74,21 @@ TEST_CASE("a particle crossing a periodic face keeps its neighbours", "[physics]
     CHECK(s.box.inside(s.particles.x[i], 2));
   }
   CHECK(s.time == Approx(401 * 5e-5));
+  // The image counts follow: x + ix L is where the drift took each particle, and dump's xu
+  // writes it.
+  int crossedTwice = 0;
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    const Vec3 moved = start.at(s.particles.id[i]) + Vec3(1.0, 0.3, 0.0) * (400 * 5e-5);
+    for (size_t d = 0; d < 2; ++d) {
+      CHECK(s.particles.x[i][d] + s.particles.image[d][i] * L == Approx(moved[d]).margin(1e-12));
+    }
+    crossedTwice += s.particles.image[0][i] == 2;
+  }
+  CHECK(crossedTwice > 0);
+  const std::vector<double> xu = outputValues(s, *coordinateField("xu"));
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    CHECK(xu[i] == s.particles.x[i][0] + s.particles.image[0][i] * L);
+  }
 }
 
 TEST_CASE("summation density over cluster pairs equals the index list's", "[physics][density]") {

@@ -267,8 +267,8 @@ TEST_CASE("restart: read_restart refuses damaged and foreign files and changes n
   flipped[bytes.size() / 2] ^= 0x10;
   CHECK(errorReading(flipped) == prefix + "is corrupt: its checksum does not match its contents");
   std::string version = bytes;
-  version[8] = 3;
-  CHECK(errorReading(version).starts_with(prefix + "has restart format version 3; this sph"));
+  version[8] = 2;
+  CHECK(errorReading(version).starts_with(prefix + "has restart format version 2; this sph"));
   CHECK(errorReading(bytes + "x") ==
         prefix + fmt::format("is corrupt: 1 byte follows the {} bytes of state its header "
                              "announces",
