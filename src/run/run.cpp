@@ -85,6 +85,8 @@ class Runner {
   void setup();
   // `virial`: also the pair forces' virial, for thermo press.
   void computeForces(RunContext& context, bool virial);
+  // The pair loop over the run's neighbour structure, into P (the particles or a copy).
+  void pairForces(Particles& P, bool virial);
   // `output`: the step prints thermo.
   void step(RunContext& context, bool output);
   // Whether the step prints thermo (`last`: the run's last step).
@@ -147,6 +149,11 @@ void Runner::computeForces(RunContext& context, bool virial) {
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->preForce(context); });
   P.refreshGhosts();
+  pairForces(P, virial);
+  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->postForce(context); });
+}
+
+void Runner::pairForces(Particles& P, bool virial) {
   double share = 0.0;
   double* const w = virial ? &share : nullptr;
   if (neighbors_.pairsUseList()) {
@@ -156,8 +163,7 @@ void Runner::computeForces(RunContext& context, bool virial) {
     computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
                       pairArrays_, PairLoopPath::Compiled, w);
   }
-  if (virial) system_.pairVirial = {system_.step, comm.sum(share)};
-  for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->postForce(context); });
+  if (virial) system_.pairVirial = {system_.step, world().sum(share)};
 }
 
 // On several MPI ranks each check and fix hook that may fail in one subdomain is agreed on
@@ -280,19 +286,13 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
   if (!continuation_) {
     computeForces(context, virialForThermo_);
-  } else if (virialForThermo_ && system_.pairVirial.step != system_.step) {
+  } else if (virialForThermo_ && system_.pairVirial.step != system_.step &&
+             thermoDue(system_.step, firstChunk)) {
     // The last run's forces are kept, but it printed no press at its end: the virial of the
-    // pair forces of this state, computed on a copy so that the kept forces stay.
+    // pair forces of this state (as LAMMPS's set-up recomputes them), on a copy so that the
+    // kept forces stay.
     Particles copy = system_.particles;
-    double share = 0.0;
-    if (neighbors_.pairsUseList()) {
-      computePairForces(copy, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
-                        pairArrays_, PairLoopPath::Compiled, &share);
-    } else {
-      computePairForces(copy, neighbors_.ranges(), *system_.pair, config_, system_.dimension,
-                        deltaP_, pairArrays_, PairLoopPath::Compiled, &share);
-    }
-    system_.pairVirial = {system_.step, world().sum(share)};
+    pairForces(copy, true);
   }
   for (Fix* fix : fixes_) fix->setup(context);
   Log& log = session_.log();

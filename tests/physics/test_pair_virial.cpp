@@ -110,3 +110,30 @@ TEST_CASE("press in a variable outside the thermo steps is refused with its reas
         "ERROR: in expression 'press': the pair forces' virial, which press needs, is computed "
         "only at the steps whose thermo output asks for press; step 0 has none (in.test:1)");
 }
+
+TEST_CASE("a run that continues the last one prints press at its start", "[physics][virial]") {
+  // The first run prints no press; the second continues it (the same state, its forces kept)
+  // and prints press at its first line from the virial of the state's pair forces.
+  const auto scene = [](TestSession& t, const std::string& first) {
+    System& s = t.session().system();
+    const double dx = 0.001, L = 10 * dx;
+    test::makeBox(s, 2, Vec3::Zero(), Vec3(L, L, 0.1), BoundaryKind::Periodic);
+    test::fillLattice(s, Vec3::Zero(), Vec3(L, L, 0.0), dx, 1000.0);
+    test::randomVelocities(s, 0.05, 3);
+    REQUIRE_FALSE(
+        t.run("pair_style sph wendland 0.0013 artVisc 0.1 0 20 1.69e-8\n"
+              "fix eos all sph/pressure Tait 1e5 1000 7 2e4\nfix rho all sph/density/continuity\n"
+              "fix nve all nve/sph\ntimestep 1e-5\nthermo 0\n" +
+              first + "run 4\n"));
+  };
+  TestSession a, b;
+  scene(a, "thermo_style custom step press\nvariable p equal press\n");
+  scene(b, "");
+  const double atEnd = a.session().expressionHost().variable("p");
+  b.output();
+  REQUIRE_FALSE(b.run("thermo_style custom step press\nvariable p equal press\nrun 0\n"));
+  CHECK(b.output().find("continues the last run") != std::string::npos);
+  // As LAMMPS, whose set-up recomputes the forces: from the state at the end of the step, not
+  // the predicted one the step used.
+  CHECK(b.session().expressionHost().variable("p") == Approx(atEnd).epsilon(1e-4));
+}
