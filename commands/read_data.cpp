@@ -1,35 +1,16 @@
 // read_data FILE
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
-
 #include "app/session.h"
 #include "commands/commands.h"
 #include "core/error.h"
 #include "io/data_file.h"
+#include "neighbor/periodic_ghosts.h"
 #include "shell/args.h"
 
 namespace sph::commands {
 
 namespace {
-// Puts particle i into [lo, hi) along the periodic axes, counting the images it moved by;
-// false when it is outside along another.
-bool placeInBox(Particles& P, size_t i, const Box& box, int dimension) {
-  Vec3 x = P.x[i];
-  for (int d = 0; d < std::min(dimension, 3); ++d) {
-    if (box.periodic(d)) {
-      const double L = box.hi[d] - box.lo[d];
-      double images = std::floor((x[d] - box.lo[d]) / L);
-      x[d] -= images * L;
-      if (x[d] >= box.hi[d]) x[d] = box.lo[d], images += 1.0;  // rounding just below lo
-      P.image[static_cast<size_t>(d)][i] += static_cast<std::int32_t>(images);
-    }
-  }
-  P.x[i] = x;
-  return box.inside(x, dimension);
-}
-
 void run(Session& session, const Args& args) {
   args.expectCount(1, 1, 1, "FILE");
   System& s = session.system();
@@ -60,12 +41,13 @@ void run(Session& session, const Args& args) {
                                  args[1], box.lo.z(), box.hi.z()));
   }
   Particles& P = data.particles;
+  wrapPeriodic(P, box, s.dimension);  // into [lo, hi) along periodic axes, images counted
   for (size_t i = 0; i < P.owned(); ++i) {
     if (s.dimension == 2 && (P.x[i].z() != 0.0 || P.v[i].z() != 0.0)) {
       args.failWith(
           1, fmt::format("{}: atom {} has a non-zero z or vz in a 2D scene", args[1], P.id[i]));
     }
-    if (!placeInBox(P, i, box, s.dimension)) {
+    if (!box.inside(P.x[i], s.dimension)) {
       const Vec3 x = P.x[i];
       args.failWith(1, fmt::format("{}: atom {} at ({}, {}, {}) is outside the box", args[1],
                                    P.id[i], x.x(), x.y(), x.z()));
