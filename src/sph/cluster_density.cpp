@@ -109,7 +109,12 @@ void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& ke
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[static_cast<size_t>(k)];
-    if (i < owned && (P.groupMask[i] & groupBit) && summed(i)) P.rho[i] = P.mass[i] * w0 + sum[k];
+    if (i < owned && (P.groupMask[i] & groupBit) && summed(i)) {
+      // As carryDensityChange: the integrator's half-step density follows the sum.
+      const double rho = P.mass[i] * w0 + sum[k];
+      P.rhoHalf[i] += rho - P.rho[i];
+      P.rho[i] = rho;
+    }
   }
 }
 }  // namespace

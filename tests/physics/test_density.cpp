@@ -151,3 +151,42 @@ TEST_CASE("a run's summation density sees where the periodic images are now",
   }
   CHECK(worst < 1e-12);
 }
+
+TEST_CASE("a Shepard filter outlasts its step where continuity also integrates the density",
+          "[physics][density]") {
+  // At rest with no pressure nothing moves and drho/dt = 0, so after one step with the filter
+  // every step the density is the filter applied twice (at the set-up, then in the step).
+  // nve/sph's final half step restored the unfiltered value until the filter's change was
+  // carried into its half-step density.
+  TestSession t;
+  System& s = t.session().system();
+  const double dx = 0.001, L = 10 * dx;
+  test::makeBox(s, 2, Vec3::Zero(), Vec3(L, L, 0.1), BoundaryKind::Fixed);
+  test::fillLattice(s, Vec3::Zero(), Vec3(L, L, 0), dx, 1000.0);
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    s.particles.rho[i] = s.particles.rhoHalf[i] = 1000.0 * (1.0 + 0.01 * std::sin(7.0 * i));
+  }
+  Particles expected = s.particles;
+  PairSphParams pair;
+  pair.kernel = KernelKind::Wendland;
+  pair.h = 0.0013;
+  NeighborList list;
+  list.build(expected, 2, 2 * pair.h, {}, 0);
+  shepardDensity(expected, list, pair, 2, 1u);
+  const Particles once = expected;
+  shepardDensity(expected, list, pair, 2, 1u);
+  REQUIRE_FALSE(
+      t.run("pair_style sph wendland 0.0013\nfix rho all sph/density/continuity\n"
+            "fix corr all sph/density/corr shepard every 1\nfix nve all nve/sph\n"
+            "timestep 1e-5\nthermo 0\nrun 1\n"));
+  std::map<std::int64_t, size_t> at;
+  for (size_t i = 0; i < expected.owned(); ++i) at[expected.id[i]] = i;
+  double worst = 0.0, filteredOnce = 0.0;
+  for (size_t i = 0; i < s.particles.owned(); ++i) {
+    const size_t k = at.at(s.particles.id[i]);
+    worst = std::max(worst, std::abs(s.particles.rho[i] / expected.rho[k] - 1.0));
+    filteredOnce = std::max(filteredOnce, std::abs(once.rho[k] / expected.rho[k] - 1.0));
+  }
+  CHECK(worst < 1e-13);
+  CHECK(filteredOnce > 1e-4);  // what the lost filter would have left
+}
