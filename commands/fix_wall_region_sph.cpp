@@ -30,7 +30,9 @@ Entry fixWallRegionSphEntry() {
 region closer than R0 to its surface is pushed back into it with
   a = D ((R0/r)^4 - (R0/r)^2) / r
 per unit mass along the surface normal. Use `side out` on the region for an obstacle that
-particles stay outside of.
+particles stay outside of. LIGGGHTS's fix wall/region/sph pushes with the force
+D ((R0/r)^4 - (R0/r)^2) in N and adds the pressure of a mirror particle; sph has the
+repulsion alone.
 
 Example:
   region tank block 0 1 0 1 INF INF units box

@@ -38,7 +38,9 @@ per unit mass along the wall normal; D is in m^2/s^2 (about 5 g H for a water co
 height H, or c0^2). As LIGGGHTS's fix wall/sph, the nearer plane pushes a particle away on
 the particle's own side of it: a plane inside the fluid holds back the fluid on both sides
 (a dam that unfix removes), and a particle that has passed a plane is pushed on, away from it
-(keep the time step short enough that none does: fix check/timestep/sph).
+(keep the time step short enough that none does: fix check/timestep/sph). LIGGGHTS's D is
+a force instead, D ((R0/r)^4 - (R0/r)^2) in N: a LIGGGHTS script's walls act here with
+Monaghan's law.
 
 Example:
   fix floor all wall/sph yplane 0 NULL 0.002 50)help",

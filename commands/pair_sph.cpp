@@ -108,6 +108,8 @@ Keywords (each at most once, in any order):
            Monaghan (2000) tensile correction R f_ab^4 with R = R_a + R_b,
            R_a = EPSILON |P_a|/rho_a^2 where P_a < 0 (else 0), f_ab = W(r_ab)/W(DELTAP).
            EPSILON > 0 (0.2 is usual); DELTAP in m defaults to the lattice's nearest spacing.
+           LIGGGHTS's SPH styles also add R = 0.01 (P_a/rho_a^2 + P_b/rho_b^2) where both
+           pressures are positive; sph does not.
   laminarVisc NU
            Morris, Fox & Zhu (1997) laminar viscosity with kinematic viscosity NU in m^2/s.
   heatConduction D
