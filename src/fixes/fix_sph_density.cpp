@@ -17,13 +17,9 @@ std::string FixSphDensityKernelSum::describe() const {
       break;
     case Kind::Shepard:
       return fmt::format("sph/density/corr shepard every {}", every_);
-    case Kind::LammpsQuadric: {
-      std::string types;
-      for (size_t t = 1; t < types_.size(); ++t) {
-        if (types_[t]) types += fmt::format("{}{}", types.empty() ? " over types " : " ", t);
-      }
-      return fmt::format("sph/density/summation quadric every {}{}", every_, types);
-    }
+    case Kind::LammpsQuadric:
+      return fmt::format("sph/density/summation quadric every {}{}", every_,
+                         types_.empty() ? std::string() : " over types " + typeListText(types_));
   }
   return fmt::format("sph/density/summation every {}", every_);
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -48,6 +49,21 @@ class ClusterPairs {
   std::uint32_t tileBegin(size_t c) const { return tileBegin_[c]; }
   std::uint32_t newtonEnd(size_t c) const { return newtonEnd_[c]; }
   std::uint32_t tileEnd(size_t c) const { return tileEnd_[c]; }
+
+  // The window of kClusterSize entries through which j-cluster j is read from arrays of
+  // `entries` entries (at least kClusterSize): it starts at entry `first`, and the cluster's
+  // own lanes are lo .. hi - 1. A cluster at the very end is read through a window shifted
+  // back so that it ends there.
+  struct Window {
+    std::int64_t first;
+    int lo, hi;
+  };
+  Window window(std::uint32_t j, std::int64_t entries) const {
+    const std::int64_t start = clusterStart_[j];
+    const std::int64_t first = std::min<std::int64_t>(start, entries - kClusterSize);
+    const int lo = static_cast<int>(start - first);
+    return {first, lo, lo + static_cast<int>(clusterStart_[j + 1] - start)};
+  }
 
   // The pairs the tiles compute (reaching i particles × kClusterSize lanes, masked ones
   // included).

@@ -34,11 +34,9 @@ void sumOverClusters(const Kernel& kernel, const ClusterPairs& pairs, const doub
       double acc[kTile][kTile] = {};
       for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
         const bool newton = t < pairs.newtonEnd(c);
-        const std::uint32_t j = chunk.tiles[t];
-        const std::int64_t start = pairs.clusterStart(j);
-        const std::int64_t window = std::min(start, entries - kTile);
-        const int lo = static_cast<int>(start - window);
-        const int hi = lo + static_cast<int>(pairs.clusterStart(j + 1) - start);
+        const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
+        const std::int64_t window = w.first;
+        const int lo = w.lo, hi = w.hi;
         double reaction[kTile] = {};
         for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
           const int i = std::countr_zero(bits);
@@ -110,10 +108,7 @@ void clusterDensity(Particles& P, const NeighborRanges& ranges, const Kernel& ke
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[static_cast<size_t>(k)];
     if (i < owned && (P.groupMask[i] & groupBit) && summed(i)) {
-      // As carryDensityChange: the integrator's half-step density follows the sum.
-      const double rho = P.mass[i] * w0 + sum[k];
-      P.rhoHalf[i] += rho - P.rho[i];
-      P.rho[i] = rho;
+      replaceDensity(P, i, P.mass[i] * w0 + sum[k]);
     }
   }
 }

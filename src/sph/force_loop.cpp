@@ -12,13 +12,6 @@ namespace sph {
 
 using namespace pair_loop;
 
-void carryDensityChange(Particles& P, const std::vector<double>& rho) {
-  for (size_t a = 0; a < rho.size(); ++a) {
-    P.rhoHalf[a] += rho[a] - P.rho[a];
-    P.rho[a] = rho[a];
-  }
-}
-
 namespace {
 // New densities of the group's owned particles from kernel sums over the list, self
 // included: Σ_b m_b W_ab, divided for Shepard by Σ_b (m_b/ρ_b) W_ab (only computed then).
@@ -46,7 +39,7 @@ void kernelSumDensity(Particles& P, const NeighborList& list, double h, std::uin
     }
     rho[a] = Shepard ? m / volume : m;
   }
-  carryDensityChange(P, rho);
+  for (size_t a = 0; a < rho.size(); ++a) replaceDensity(P, a, rho[a]);
 }
 }  // namespace
 

@@ -71,11 +71,14 @@ void summationDensity(Particles& particles, const NeighborRanges& ranges, const 
 void summationDensity(Particles& particles, const NeighborRanges& ranges, const PairSphParams& pair,
                       int dimension, std::uint32_t groupBit, bool quadricKernel = false);
 
-// Replaces the owned particles' densities with `rho` and shifts the integrator's half-step
-// density (nve/sph's rhoHalf) by the same change, so that a density fix's value (summation,
-// Shepard) outlasts the step where continuity also integrates rho: the final half kick
+// Replaces particle i's density with `rho` and shifts the integrator's half-step density
+// (nve/sph's rhoHalf) by the same change, so that a density fix's value (summation, Shepard)
+// outlasts the step where continuity also integrates rho: the final half kick
 // rhoHalf + dt/2 drho would otherwise restore the unfiltered value.
-void carryDensityChange(Particles& particles, const std::vector<double>& rho);
+inline void replaceDensity(Particles& particles, size_t i, double rho) {
+  particles.rhoHalf[i] += rho - particles.rho[i];
+  particles.rho[i] = rho;
+}
 
 // Shepard filter ρ_a = Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab (self included).
 void shepardDensity(Particles& particles, const NeighborList& neighbors, const PairSphParams& pair,

@@ -199,7 +199,7 @@ class PairTerms {
 
   // All tiles of i-cluster c; adds its centres' sums to `out`. `entries` is how many entries
   // the arrays hold (at least kTile): a j-cluster at the very end is read through a window
-  // shifted back so that it ends there.
+  // shifted back so that it ends there (ClusterPairs::window).
   void sumCluster(const ClusterPairs& pairs, const ClusterPairs::Chunk& chunk, std::uint32_t c,
                   std::int64_t entries, const Reactions& out) const {
     const std::int64_t iStart = pairs.clusterStart(c);
@@ -216,12 +216,8 @@ class PairTerms {
       }
     }
     const auto run = [&](std::uint32_t t, auto newton) {
-      const std::uint32_t j = chunk.tiles[t];
-      const std::int64_t start = pairs.clusterStart(j);
-      const std::int64_t window = std::min(start, entries - kTile);
-      const int lo = static_cast<int>(start - window);
-      const int hi = lo + static_cast<int>(pairs.clusterStart(j + 1) - start);
-      tile<decltype(newton)::value>(centres, iStart, chunk.reach[t], window, lo, hi, acc, out);
+      const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
+      tile<decltype(newton)::value>(centres, iStart, chunk.reach[t], w.first, w.lo, w.hi, acc, out);
     };
     for (std::uint32_t t = pairs.tileBegin(c); t < pairs.newtonEnd(c); ++t) {
       run(t, std::true_type{});
@@ -259,11 +255,8 @@ class PairTerms {
     double sum = 0.0;
     for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
       const bool newton = t < pairs.newtonEnd(c);
-      const std::uint32_t j = chunk.tiles[t];
-      const std::int64_t start = pairs.clusterStart(j);
-      const std::int64_t window = std::min(start, entries - kTile);
-      const std::int64_t lo = start - window;
-      const std::int64_t hi = lo + (pairs.clusterStart(j + 1) - start);
+      const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
+      const std::int64_t window = w.first, lo = w.lo, hi = w.hi;
       for (unsigned m = chunk.reach[t]; m != 0; m &= m - 1) {
         const std::int64_t a = iStart + std::countr_zero(m);
         const Centre ca = centre(a);

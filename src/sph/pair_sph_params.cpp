@@ -103,13 +103,16 @@ std::optional<std::pair<int, int>> TypePairs::missingWithin() const {
   return std::nullopt;
 }
 
-std::string TypePairs::describe() const {
-  const std::vector<std::uint8_t> in = typesInPairs(*this);
+std::string typeListText(const std::vector<std::uint8_t>& in) {
   std::string out;
-  for (int t = 1; t <= ntypes; ++t) {
-    if (in[static_cast<size_t>(t)]) out += (out.empty() ? "" : " ") + std::to_string(t);
+  for (size_t t = 1; t < in.size(); ++t) {
+    if (in[t]) out += (out.empty() ? "" : " ") + std::to_string(t);
   }
   return out;
+}
+
+std::string TypePairs::describe() const {
+  return typeListText(typesInPairs(*this));
 }
 
 std::string LammpsPairExtras::describe() const {

@@ -56,6 +56,9 @@ struct HeatConduction {
   std::string explain() const;
 };
 
+// The types t with in[t] != 0 (index 0 unused), space separated: "1 3".
+std::string typeListText(const std::vector<std::uint8_t>& in);
+
 // Pairs of particle types (1-based, symmetric) that a pair style's pair_coeff lines named.
 struct TypePairs {
   int ntypes = 0;
