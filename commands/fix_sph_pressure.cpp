@@ -1,5 +1,5 @@
 // fix ID GROUP sph/pressure Tait B RHO0 GAMMA [P0] | relativ B RHO0 [P0] | absolut B |
-//                           idealgas GAMMA
+//                           idealgas GAMMA | lj
 #include "fixes/fix_sph_pressure.h"
 
 #include "commands/commands.h"
@@ -10,8 +10,8 @@ namespace sph::commands {
 namespace {
 EosParams parse(const Args& args) {
   EosParams eos;
-  const size_t kind = args.choice(4, {"Tait", "relativ", "absolut", "idealgas"},
-                                  "an equation of state (Tait, relativ, absolut or idealgas)");
+  const size_t kind = args.choice(4, {"Tait", "relativ", "absolut", "idealgas", "lj"},
+                                  "an equation of state (Tait, relativ, absolut, idealgas or lj)");
   eos.kind = static_cast<EosKind>(kind);
   switch (eos.kind) {
     case EosKind::Tait:
@@ -36,6 +36,9 @@ EosParams parse(const Args& args) {
       eos.gamma = args.positiveReal(5, "GAMMA, the adiabatic index (> 1)");
       if (eos.gamma <= 1.0) args.fail(5, "GAMMA, the adiabatic index (> 1)");
       break;
+    case EosKind::LennardJones:
+      args.expectCount(5, 0, 0, "no arguments after lj");
+      break;
   }
   return eos;
 }
@@ -52,7 +55,7 @@ Entry fixSphPressureEntry() {
           "sph/pressure",
           "equation of state: pressure from density",
           "fix ID GROUP sph/pressure Tait B RHO0 GAMMA [P0] | relativ B RHO0 [P0] | absolut B | "
-          "idealgas GAMMA",
+          "idealgas GAMMA | lj",
           R"help(Sets the pressure P and sound speed c of the group's particles from their density
 (and energy) once per step.
 
@@ -64,6 +67,12 @@ Entry fixSphPressureEntry() {
   idealgas GAMMA           P = (GAMMA - 1) rho e, c^2 = GAMMA (GAMMA - 1) e; switches on the
                            energy equation de/dt with artificial-viscosity heating (set e
                            with set ... e)
+  lj                       the Lennard-Jones fluid in reduced units (units lj) after Ree
+                           (1980), at the temperature T = e/cv (set ... e and cv): with
+                           x = rho T^(-1/4) and A(x) Ree's excess free energy per particle,
+                           P = rho T (1 + x A'(x)), c^2 = T (1 + 2 x A' + x^2 A''); c = 0
+                           where c^2 < 0. Switches on the energy equation; a particle with
+                           T <= 0 stops the run. As LAMMPS's pair_style sph/lj computes it.
 
 For Tait and relativ fluids a density outside [0.5, 2] RHO0 stops the run with an error
 naming the step and the particle.

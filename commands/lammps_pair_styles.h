@@ -45,10 +45,11 @@ const LammpsPairPart& idealGasPart();
 const LammpsPairPart& taitWaterPart();
 const LammpsPairPart& taitWaterMorrisPart();
 const LammpsPairPart& heatConductionPart();
+const LammpsPairPart& ljPart();
 // Every part, for hybrid/overlay.
 inline std::vector<const LammpsPairPart*> lammpsPairParts() {
-  return {&rhosumPart(), &idealGasPart(), &taitWaterPart(), &taitWaterMorrisPart(),
-          &heatConductionPart()};
+  return {&rhosumPart(),          &idealGasPart(),       &taitWaterPart(),
+          &taitWaterMorrisPart(), &heatConductionPart(), &ljPart()};
 }
 
 // The pair style before any part: Lucy's kernel, H from the first pair_coeff.
@@ -186,7 +187,8 @@ inline void selectLammpsParts(Session& session, const Args& args, bool overlay) 
   args.expectCount(2, 1, -1, "STYLE [ARGS] ... (LAMMPS's SPH pair styles)");
   PairSphParams pair = lammpsPairBase();
   std::vector<const LammpsPairPart*> parts;
-  size_t second = 0;  // the word of the second style
+  const LammpsPairPart* fluid = nullptr;  // the part that gives the pressure
+  size_t second = 0;                      // the word of the second style
   for (size_t i = 2; i < args.size();) {
     if (parts.size() == 1) second = i;
     const LammpsPairPart* part = findLammpsPart(args[i]);
@@ -198,7 +200,21 @@ inline void selectLammpsParts(Session& session, const Args& args, bool overlay) 
     if (words && i + 1 >= args.size()) {
       args.fail(i + 1, fmt::format("{} after {}", part->words, part->name));
     }
-    part->add(pair, args, i + 1);
+    // One fluid: two parts that each give the equation of state would leave the last one's.
+    PairSphParams added = pair;
+    added.lammps->eos.reset();
+    part->add(added, args, i + 1);
+    if (added.lammps->eos) {
+      if (fluid) {
+        args.failWith(i, fmt::format("sph maps one fluid per pair style: {} and {} each give "
+                                     "the pressure",
+                                     fluid->name, part->name));
+      }
+      fluid = part;
+    } else {
+      added.lammps->eos = pair.lammps->eos;
+    }
+    pair = added;
     parts.push_back(part);
     i += 1 + words;
   }

@@ -76,10 +76,12 @@ place of create_box and create_atoms; the boundary and dimension commands come b
 Header: "N atoms", "T atom types", "XLO XHI xlo xhi", "YLO YHI ylo yhi", "ZLO ZHI zlo zhi"
 (missing bounds default to -0.5 0.5, as in LAMMPS). Sections:
   Masses            TYPE MASS (kg)
-  Atoms # sph       ID TYPE RHO ESPH CV X Y Z [IX IY IZ]  (LAMMPS's sph columns; CV is
-                    ignored; IX IY IZ are the image counts, the dump fields ix iy iz; a
-                    trailing "# mass M" gives that particle's own mass, as write_data writes
-                    it)
+  Atoms # sph       ID TYPE RHO ESPH CV X Y Z [IX IY IZ]  (LAMMPS's sph columns: ESPH and
+                    CV are the particle's energy and heat capacity, so sph's specific e and
+                    cv are ESPH/m and CV/m; IX IY IZ are the image counts, the dump fields
+                    ix iy iz; a trailing "# mass M e E cv C", any of the three, gives that
+                    particle's own mass, e and cv, as write_data writes them where the
+                    columns would not give them back exactly)
   Velocities        ID VX VY VZ
 A particle's mass is its "# mass" if given, else its type's Masses value, else 0. Positions
 outside the box are wrapped along periodic axes (their image counts follow) and an error

@@ -14,8 +14,20 @@
 namespace sph::commands {
 
 namespace {
-// ParticleEnergy: LAMMPS's sph/e, the internal energy of the particle (J), m e.
-enum class Field { Mass, Density, Vx, Vy, Vz, Type, Energy, ParticleEnergy };
+// ParticleEnergy: LAMMPS's sph/e, the internal energy of the particle (J), m e; likewise
+// ParticleHeatCapacity, LAMMPS's sph/cv, m cv.
+enum class Field {
+  Mass,
+  Density,
+  Vx,
+  Vy,
+  Vz,
+  Type,
+  Energy,
+  ParticleEnergy,
+  HeatCapacity,
+  ParticleHeatCapacity
+};
 
 // One KEYWORD VALUE pair, validated.
 struct Setting {
@@ -37,6 +49,10 @@ std::string requirement(Field f, int ntypes) {
       return "a specific internal energy in J/kg (>= 0)";
     case Field::ParticleEnergy:
       return "a particle's internal energy in J (>= 0)";
+    case Field::HeatCapacity:
+      return "a specific heat capacity in J/(kg K) (> 0)";
+    case Field::ParticleHeatCapacity:
+      return "a particle's heat capacity in J/K (> 0)";
     case Field::Type:
       return fmt::format("a type from 1 to {}", ntypes);
     default:
@@ -48,6 +64,8 @@ bool valid(Field f, double v, int ntypes, int dimension) {
   switch (f) {
     case Field::Mass:
     case Field::Density:
+    case Field::HeatCapacity:
+    case Field::ParticleHeatCapacity:
       return std::isfinite(v) && v > 0.0;
     case Field::Energy:
     case Field::ParticleEnergy:
@@ -68,7 +86,8 @@ std::vector<Setting> parseSettings(const Session& session, const Args& args) {
     Setting st;
     st.keyword = args[i];
     static const std::vector<std::string_view> names{
-        "mass", "density", "meso_rho", "sph/rho", "vx", "vy", "vz", "type", "e", "meso_e", "sph/e"};
+        "mass", "density", "meso_rho", "sph/rho", "vx", "vy",    "vz",
+        "type", "e",       "meso_e",   "sph/e",   "cv", "sph/cv"};
     static const Field fields[] = {Field::Mass,
                                    Field::Density,
                                    Field::Density,
@@ -79,9 +98,11 @@ std::vector<Setting> parseSettings(const Session& session, const Args& args) {
                                    Field::Type,
                                    Field::Energy,
                                    Field::ParticleEnergy,
-                                   Field::ParticleEnergy};
-    st.field =
-        fields[args.choice(i, names, "mass, density, meso_rho, vx, vy, vz, type, e or sph/e")];
+                                   Field::ParticleEnergy,
+                                   Field::HeatCapacity,
+                                   Field::ParticleHeatCapacity};
+    st.field = fields[args.choice(
+        i, names, "mass, density, meso_rho, vx, vy, vz, type, e, sph/e, cv or sph/cv")];
     const std::string what = requirement(st.field, s.ntypes) + " or v_NAME";
     if (st.field == Field::Mass && i + 1 < args.size() && args[i + 1] == "auto") {
       const double rho0 =
@@ -175,13 +196,16 @@ void run(Session& session, const Args& args) {
                                                    st.value.variable, s.particles.id[i]));
         }
         if (st.field == Field::Mass) massNow[n] = v;
-        // LAMMPS's sph/e is the particle's energy; sph keeps e per kilogram.
-        if (st.field == Field::ParticleEnergy) {
+        // LAMMPS's sph/e and sph/cv are the particle's; sph keeps e and cv per kilogram.
+        if (st.field == Field::ParticleEnergy || st.field == Field::ParticleHeatCapacity) {
           if (!(massNow[n] > 0.0)) {
             args.failWith(st.value.word,
-                          fmt::format("{} is a particle's energy, e m: particle {} needs its "
+                          fmt::format("{} is a particle's {}: particle {} needs its "
                                       "mass first (mass or set ... mass)",
-                                      st.keyword, s.particles.id[i]));
+                                      st.keyword,
+                                      st.field == Field::ParticleEnergy ? "energy, e m"
+                                                                        : "heat capacity, cv m",
+                                      s.particles.id[i]));
           }
           v /= massNow[n];
         }
@@ -215,6 +239,10 @@ void run(Session& session, const Args& args) {
         case Field::Energy:
         case Field::ParticleEnergy:  // divided by the mass above
           P.e[i] = P.eHalf[i] = v;
+          break;
+        case Field::HeatCapacity:
+        case Field::ParticleHeatCapacity:  // divided by the mass above
+          P.cv[i] = v;
           break;
       }
     }
@@ -254,6 +282,10 @@ Keywords (any number, applied in order):
   e E               specific internal energy in J/kg (>= 0)
   sph/e E           LAMMPS's internal energy of the particle in J (>= 0): sets e = E / m,
                     so the mass must be set first; meso_e is the same keyword
+  cv CV             specific heat capacity in J/(kg K) (> 0; 1 unless set): the temperature
+                    is e/cv (compute sph/t/atom, the Lennard-Jones fluid of pair_style sph/lj)
+  sph/cv CV         LAMMPS's heat capacity of the particle in J/K (> 0): sets cv = CV / m,
+                    so the mass must be set first
 Any VALUE may be v_NAME: an atom-style variable is evaluated for each particle, an equal-
 style one as it is. All values are computed from the state before the command and checked
 before anything changes.

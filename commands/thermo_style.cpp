@@ -63,10 +63,12 @@ void run(Session& session, const Args& args) {
     args.expectCount(2, 1, -1, "at least one keyword after custom");
     for (size_t i = 2; i < args.size(); ++i) columns.push_back(parseColumn(session, args, i));
   }
-  // As in LAMMPS, a new thermo_style drops the thermo_modify settings.
+  // As in LAMMPS, a new thermo_style drops the thermo_modify settings, back to the defaults
+  // of the units (norm yes under units lj).
   ThermoSettings& thermo = session.system().thermo;
   ThermoSettings fresh;
   fresh.every = thermo.every;
+  fresh.normalize = session.system().units == "lj";
   fresh.columns = std::move(columns);
   thermo = std::move(fresh);
 }
@@ -78,7 +80,8 @@ Entry thermoStyleEntry() {
           "choose the thermo columns",
           "thermo_style one | custom KEYWORDS...",
           R"help(Chooses the columns of the thermo output. As in LAMMPS, it resets everything
-thermo_modify set (formats, line style, lost, norm) and compute_modify thermo_temp.
+thermo_modify set (formats, line style, lost, norm) and compute_modify thermo_temp, to the
+defaults of the units (norm yes under units lj, no otherwise).
 
 Styles:
   one               step time dt atoms ke rhomin rhomax pmax (the default)

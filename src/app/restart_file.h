@@ -18,7 +18,7 @@ class Session;
 // the scene (box, types and masses, groups, every field of every particle in memory order);
 // step, time, time step, lost particles and the last neighbour build; each fix's and dump's
 // internal state; the variables.
-inline constexpr std::uint32_t kRestartFormatVersion = 3;
+inline constexpr std::uint32_t kRestartFormatVersion = 4;
 
 // Writes the session's state to `path`, a temporary file renamed into place. Throws RunError
 // "cannot write 'PATH': REASON".

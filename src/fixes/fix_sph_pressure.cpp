@@ -23,12 +23,14 @@ std::string FixSphPressure::describe() const {
       return fmt::format("sph/pressure absolut B = {} m^2/s^2", eos_.B);
     case EosKind::IdealGas:
       return fmt::format("sph/pressure idealgas gamma = {}", eos_.gamma);
+    case EosKind::LennardJones:
+      return "sph/pressure lj (Ree 1980, T = e/cv)";
   }
   return "sph/pressure";
 }
 
 void FixSphPressure::contribute(PhysicsConfig& config) const {
-  if (eos_.kind == EosKind::IdealGas) config.energy = true;
+  if (eos_.kind == EosKind::IdealGas || eos_.kind == EosKind::LennardJones) config.energy = true;
 }
 
 namespace {
@@ -61,6 +63,19 @@ std::int64_t applyEos(Particles& P, std::uint32_t bit, double lo, double hi, Sta
 }
 }  // namespace
 
+// The Lennard-Jones form needs T = e/cv > 0: at T <= 0 it has no value (β = 1/T).
+void FixSphPressure::checkTemperatures(const RunContext& context) const {
+  const Particles& P = context.system.particles;
+  for (size_t i = 0; i < P.owned(); ++i) {
+    if ((P.groupMask[i] & groupBit()) && !(P.e[i] > 0.0 && P.cv[i] > 0.0)) {
+      throw RunError(fmt::format(
+          "step {}: particle {} has e = {:.6g} and cv = {:.6g}: fix {} {} needs a temperature "
+          "e/cv > 0 (set ... sph/e and sph/cv)",
+          context.system.step, P.id[i], P.e[i], P.cv[i], id(), describe()));
+    }
+  }
+}
+
 void FixSphPressure::preForce(RunContext& context) {
   Particles& P = context.system.particles;
   const bool bounded = eos_.kind == EosKind::Tait || eos_.kind == EosKind::Relativ;
@@ -78,6 +93,11 @@ void FixSphPressure::preForce(RunContext& context) {
   } else if (eos.kind == EosKind::IdealGas) {
     bad = applyEos(P, groupBit(), lo, hi,
                    [=](std::int64_t i) { return evaluateEos(eos, rho[i], e[i]); });
+  } else if (eos.kind == EosKind::LennardJones) {
+    checkTemperatures(context);
+    const double* cv = P.cv.data();
+    bad = applyEos(P, groupBit(), lo, hi,
+                   [=](std::int64_t i) { return evaluateLennardJones(rho[i], e[i] / cv[i]); });
   } else {
     bad = applyEos(P, groupBit(), lo, hi,
                    [=](std::int64_t i) { return evaluateEos(eos, rho[i], 0.0); });

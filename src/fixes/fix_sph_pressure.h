@@ -18,6 +18,7 @@ class FixSphPressure : public Fix {
   const EosParams& eos() const { return eos_; }
 
  private:
+  void checkTemperatures(const RunContext& context) const;
   EosParams eos_;
 };
 

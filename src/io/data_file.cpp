@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -96,7 +97,14 @@ class Reader {
   size_t pos_ = 0;
   DataFileContents contents_;
   std::optional<std::int64_t> atoms_;
-  std::vector<double> particleMass_;  // from "# mass M" comments; < 0 = none
+  // Per particle: the line, the mass of a "# mass M" comment (< 0: none), LAMMPS's ESPH and CV
+  // (per particle) and sph's own e and cv where a "# ... e E cv C" comment gives them exactly.
+  struct AtomLine {
+    const Line* line;
+    double mass, E, CV;
+    std::optional<double> e, cv;
+  };
+  std::vector<AtomLine> atomLines_;
   std::map<std::int64_t, size_t> index_;
 };
 
@@ -187,27 +195,40 @@ void Reader::atoms(const Line& section) {
     const int t = type(*line, 1);
     const double rho = real(*line, 2, "a number (rho)");
     const double e = real(*line, 3, "a number (esph)");
-    real(*line, 4, "a number (cv)");
+    const double cv = real(*line, 4, "a number (cv)");
     const Vec3 x(real(*line, 5, "a number (x)"), real(*line, 6, "a number (y)"),
                  real(*line, 7, "a number (z)"));
     std::int64_t image[3] = {0, 0, 0};
     for (size_t i = 8; i < w.size(); ++i) image[i - 8] = integer(*line, i, "an integer image flag");
-    double mass = -1.0;
+    AtomLine entry{line, -1.0, e, cv, std::nullopt, std::nullopt};
+    // sph's own trailing comment (write_data): "# mass M e E cv C", any of them, in any order.
     const auto& c = line->comment;
-    if (c.size() >= 2 && c[0] == "mass") {
-      const auto m = parseReal(c[1]);
-      if (!m || !(*m >= 0.0)) {
-        fail(*line, fmt::format("expected a mass >= 0 after '# mass', got '{}'", c[1]));
+    const auto isKey = [](const std::string& k) { return k == "mass" || k == "e" || k == "cv"; };
+    for (size_t k = 0; !c.empty() && isKey(c[0]) && k < c.size(); k += 2) {
+      if (!isKey(c[k]) || k + 1 >= c.size()) {
+        fail(*line, fmt::format("expected '# mass M', 'e E' or 'cv C' pairs after the values, "
+                                "got '{}'",
+                                joined(c)));
       }
-      mass = *m;
+      const auto v = parseReal(c[k + 1]);
+      if (c[k] == "mass") {
+        if (!v || !(*v >= 0.0)) {
+          fail(*line, fmt::format("expected a mass >= 0 after '# mass', got '{}'", c[k + 1]));
+        }
+        entry.mass = *v;
+      } else {
+        if (!v || !std::isfinite(*v)) {
+          fail(*line, fmt::format("expected a number after '{}', got '{}'", c[k], c[k + 1]));
+        }
+        (c[k] == "e" ? entry.e : entry.cv) = *v;
+      }
     }
     if (!index_.emplace(id, P.owned()).second) {
       fail(*line, fmt::format("atom ID {} given twice", id));
     }
     const size_t i = P.addOwned(id, t, x, 0.0, rho);
-    P.e[i] = P.eHalf[i] = e;
     for (size_t d = 0; d < 3; ++d) P.image[d][i] = static_cast<std::int32_t>(image[d]);
-    particleMass_.push_back(mass);
+    atomLines_.push_back(entry);
   }
 }
 
@@ -264,8 +285,18 @@ DataFileContents Reader::read(std::string title) {
   if (*atoms_ > 0 && !done["Atoms"])
     fail(end, fmt::format("no Atoms section for {} atoms", *atoms_));
   Particles& P = contents_.particles;
+  // LAMMPS's ESPH and CV are the particle's (E = m e, CV = m cv); sph keeps them per kilogram.
   for (size_t i = 0; i < P.owned(); ++i) {
-    P.mass[i] = particleMass_[i] >= 0.0 ? particleMass_[i] : contents_.typeMass[P.type[i]];
+    const AtomLine& a = atomLines_[i];
+    const double m = a.mass >= 0.0 ? a.mass : contents_.typeMass[P.type[i]];
+    P.mass[i] = m;
+    if (!(m > 0.0) && a.E != 0.0 && !a.e) {
+      fail(*a.line, fmt::format("atom {} has ESPH {} but no mass (Masses or '# mass M'): sph "
+                                "keeps e = ESPH/m",
+                                P.id[i], a.E));
+    }
+    P.e[i] = P.eHalf[i] = a.e ? *a.e : (m > 0.0 ? a.E / m : 0.0);
+    P.cv[i] = a.cv ? *a.cv : (m > 0.0 ? a.CV / m : a.CV);
   }
   return std::move(contents_);
 }
@@ -367,12 +398,18 @@ void writeDataFile(const std::string& path, const std::string& title, const Box&
   }
   text += "\nAtoms # sph\n\n";
   for (size_t i = 0; i < P.owned(); ++i) {
-    text += fmt::format("{} {} {} {} 1 {} {} {} {} {} {}", P.id[i], P.type[i], number(P.rho[i]),
-                        number(P.e[i]), number(P.x[i].x()), number(P.x[i].y()), number(P.x[i].z()),
-                        P.image[0][i], P.image[1][i], P.image[2][i]);
-    if (masses.empty() || P.mass[i] != masses[P.type[i]]) {
-      text += fmt::format(" # mass {}", number(P.mass[i]));
-    }
+    // ESPH and CV as LAMMPS's, per particle; sph's own e and cv in the comment where reading
+    // them back (divided by m) would not give them exactly.
+    const double m = P.mass[i];
+    const double E = m > 0.0 ? P.e[i] * m : 0.0, CV = m > 0.0 ? P.cv[i] * m : P.cv[i];
+    text += fmt::format("{} {} {} {} {} {} {} {} {} {} {}", P.id[i], P.type[i], number(P.rho[i]),
+                        number(E), number(CV), number(P.x[i].x()), number(P.x[i].y()),
+                        number(P.x[i].z()), P.image[0][i], P.image[1][i], P.image[2][i]);
+    std::string exact;
+    if (masses.empty() || m != masses[P.type[i]]) exact += fmt::format(" mass {}", number(m));
+    if ((m > 0.0 ? E / m : 0.0) != P.e[i]) exact += fmt::format(" e {}", number(P.e[i]));
+    if ((m > 0.0 ? CV / m : CV) != P.cv[i]) exact += fmt::format(" cv {}", number(P.cv[i]));
+    if (!exact.empty()) text += " #" + exact;
     text += '\n';
   }
   text += "\nVelocities\n\n";

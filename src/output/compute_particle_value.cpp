@@ -14,6 +14,10 @@ const ParticleQuantity kPressureAtom{"sph/p/atom", "pressure p (Pa)",
 // LAMMPS's SPH package keeps the internal energy of the particle, esph = m e.
 const ParticleQuantity kEnergyAtom{"sph/e/atom", "internal energy m e (J)",
                                    [](const Particles& P, size_t i) { return P.mass[i] * P.e[i]; }};
+// T = e/cv, as LAMMPS's compute sph/t/atom (0 where cv <= 0, which set and read_data refuse).
+const ParticleQuantity kTemperatureAtom{
+    "sph/t/atom", "temperature e/cv",
+    [](const Particles& P, size_t i) { return P.cv[i] > 0.0 ? P.e[i] / P.cv[i] : 0.0; }};
 const ParticleQuantity kKineticEnergyAtom{
     "ke/atom", "kinetic energy m v^2 / 2 (J)",
     [](const Particles& P, size_t i) { return 0.5 * P.mass[i] * P.v[i].squaredNorm(); }};

@@ -18,6 +18,7 @@ struct ParticleQuantity {
 extern const ParticleQuantity kDensityAtom;        // sph/rho/atom: rho
 extern const ParticleQuantity kPressureAtom;       // sph/p/atom: p
 extern const ParticleQuantity kEnergyAtom;         // sph/e/atom: LAMMPS's esph, m e (J)
+extern const ParticleQuantity kTemperatureAtom;    // sph/t/atom: e/cv
 extern const ParticleQuantity kKineticEnergyAtom;  // ke/atom: 1/2 m v^2 (J)
 
 // `compute ID G STYLE` of a per-particle quantity: its value for every owned particle of the

@@ -77,6 +77,7 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
   x[i] = position;  // new entries of the other fields are zero
   mass[i] = newMass;
   rho[i] = rhoHalf[i] = newRho;
+  cv[i] = 1.0;
   return owned_++;
 }
 

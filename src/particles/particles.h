@@ -21,6 +21,9 @@ class Particles {
   std::vector<std::uint32_t> groupMask;  // bit g set: member of group g (bit 0: all)
   VectorField x, v;
   std::vector<double> mass, rho, e;  // e: specific internal energy (J/kg)
+  // Heat capacity per unit mass (LAMMPS's atom_style sph cv), T = e/cv; 1 unless set. Only
+  // the Lennard-Jones equation of state and compute sph/t/atom read it.
+  std::vector<double> cv;
   // Image counts (LAMMPS's ix iy iz): how many times a particle has been wrapped through each
   // periodic direction, + for the upper face, so that x + image L is its unwrapped position.
   std::array<std::vector<std::int32_t>, 3> image;
@@ -83,7 +86,7 @@ class Particles {
   void forEachField(F&& f) {
     f(id), f(type), f(groupMask);
     x.forEachComponent(f), v.forEachComponent(f);
-    f(mass), f(rho), f(e);
+    f(mass), f(rho), f(e), f(cv);
     f(image[0]), f(image[1]), f(image[2]);
     this->f.forEachComponent(f);
     f(p), f(drho), f(de), f(soundSpeed);

@@ -59,6 +59,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   needs.velocity = reads.velocity, needs.tensile = reads.tensileR;
   needs.soundSpeed = reads.soundSpeed, needs.volume = reads.volume;
   needs.internalEnergy = reads.internalEnergy;
+  if (pair.lammps) needs.pressureOffset = pair.lammps->pressureOffset;
   PairTermTypes::forEach([&]<typename Term>() { Term::configureArrays(needs, source); });
   // The cluster traversal reads whole windows of ClusterPairs::kClusterSize entries, ending at
   // the last entry at the latest: a scene with fewer particles gets padding entries.

@@ -77,7 +77,7 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
       if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
       if (needs.internalEnergy) e[k] = P.e[i];
     }
-    pOverRho2[k] = p * inverseRho2;
+    pOverRho2[k] = p * inverseRho2 + needs.pressureOffset;
     if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
     if (needs.volume) volume[k] = P.mass[i] / r;
   }

@@ -36,6 +36,7 @@ struct PairArrays {
     bool velocity = false, tensile = false, soundSpeed = false, volume = false;  // volume: m/ρ
     bool internalEnergy = false;
     double tensileEpsilon = 0.0;
+    double pressureOffset = 0.0;  // added to every P/ρ² (LammpsPairExtras::pressureOffset)
   };
   // Fills every array the loop needs from `particles` (owned and ghosts; ghosts refreshed):
   // entry k from particle (*order)[k], or k without an order. After the particles come

@@ -45,6 +45,7 @@ std::string ArtificialViscosity::explain() const {
 namespace {
 std::string eosWords(const EosParams& eos) {
   if (eos.kind == EosKind::IdealGas) return fmt::format("idealgas gamma {}", eos.gamma);
+  if (eos.kind == EosKind::LennardJones) return "lj (Ree 1980)";
   return fmt::format("Tait B {} rho0 {} gamma {}", eos.B, eos.rho0, eos.gamma);
 }
 
@@ -53,6 +54,7 @@ std::string extrasWords(const LammpsPairExtras& x, const char* separator) {
   std::string out;
   const auto add = [&](const std::string& word) { out += (out.empty() ? "" : separator) + word; };
   if (x.eos) add("pressure " + eosWords(*x.eos));
+  if (x.pressureOffset != 0.0) add(fmt::format("P/rho^2 offset {}", x.pressureOffset));
   if (x.continuity) add("continuity");
   if (x.averagedEnergy) add("averaged energy");
   if (x.summationEvery) {

@@ -87,7 +87,11 @@ struct LammpsPairExtras {
   // list of its pairs only, a type outside them keeps its own density, and the sum over one
   // within them counts only partners within them (water summed over water, walls integrated).
   TypePairs summationPairs;
-  bool empty() const { return !eos && !continuity && !averagedEnergy && !summationEvery; }
+  // Added to every particle's P/ρ² in the pair terms: sph/lj's long-range correction.
+  double pressureOffset = 0.0;
+  bool empty() const {
+    return !eos && !continuity && !averagedEnergy && !summationEvery && pressureOffset == 0.0;
+  }
   std::string describe() const;
   std::string explain() const;
 };

@@ -107,10 +107,12 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
        "(unexpected 'x')"},
       // sph/pressure
       {"", "fix a all sph/pressure",
-       "fix sph/pressure: expected an equation of state (Tait, relativ, absolut or idealgas), got "
+       "fix sph/pressure: expected an equation of state (Tait, relativ, absolut, idealgas or lj), "
+       "got "
        "nothing"},
       {"", "fix a all sph/pressure tait 1e5 1000 7",
-       "fix sph/pressure: expected an equation of state (Tait, relativ, absolut or idealgas), got "
+       "fix sph/pressure: expected an equation of state (Tait, relativ, absolut, idealgas or lj), "
+       "got "
        "'tait'"},
       {"", "fix a all sph/pressure Tait",
        "fix sph/pressure: expected B RHO0 GAMMA [P0] after Tait, got 0 arguments"},

@@ -545,7 +545,7 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
      "set group all density v_r e 0.1 vx v_vx vy -1e-3 mass 1e-6\n"
      "set atom 2*4 type 2 mass v_m\nmass 1 1e-6\nregion hole block 1 2 1 2 INF INF\n"
      "delete_atoms region hole compress no\ncreate_atoms 1 region hole\n"
-     "set atom 3 e 12345.678901234567\n"
+     "set atom 3 e 12345.678901234567 cv 0.7\nset atom 4*5 cv 1.3\n"
      "write_data " +
          file + "\n");
   TestSession u;
@@ -568,6 +568,7 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
     CHECK(Q.v[i] == P.v[i]);
     CHECK(Q.rho[i] == P.rho[i]);
     CHECK(Q.e[i] == P.e[i]);
+    CHECK(Q.cv[i] == P.cv[i]);
     CHECK(Q.mass[i] == P.mass[i]);
     CHECK(Q.groupMask[i] == 1u);
   }
@@ -594,7 +595,9 @@ TEST_CASE("write_data and read_data round-trip exactly", "[scene]") {
   CHECK(H.id[0] == 7);
   CHECK(H.mass[1] == 0.5);
   CHECK(H.rho[1] == 998.0);
-  CHECK(H.e[0] == 2.0);
+  // ESPH and CV are the particle's (LAMMPS's): e = ESPH/m, cv = CV/m.
+  CHECK(H.e[0] == 4.0);
+  CHECK(H.cv[0] == 2.0);
   CHECK(H.x[1] == Vec3(0.25, 0.5, 0.75));
   // Image flags: as given, and a position beyond a periodic face wrapped with its count.
   CHECK(H.image[0][0] == 2);

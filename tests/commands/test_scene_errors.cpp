@@ -244,7 +244,8 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
        "set: expected atom|type|group|region ID KEYWORD VALUE ..., got 3 arguments"},
       {k2d, "set molecule 1 mass 1", "set: expected atom, type, group or region, got 'molecule'"},
       {k2d, "set type 1 colour 1",
-       "set: expected mass, density, meso_rho, vx, vy, vz, type, e or sph/e, got 'colour'"},
+       "set: expected mass, density, meso_rho, vx, vy, vz, type, e, sph/e, cv or sph/cv, got "
+       "'colour'"},
       {k2d, "set type 1 mass -1", "set: expected a mass in kg (> 0) or v_NAME, got '-1'"},
       {k2d, "set type 1 density 0", "set: expected a density in kg/m^3 (> 0) or v_NAME, got '0'"},
       {k2d, "set type 1 mass 1 vx", "set: expected a velocity in m/s or v_NAME, got nothing"},

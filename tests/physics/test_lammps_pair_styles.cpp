@@ -186,7 +186,8 @@ TEST_CASE("LAMMPS's pair styles refuse what sph cannot map, with one ERROR each"
         "ERROR: pair_style hybrid/overlay: expected N after sph/rhosum, got nothing (in.test:1)");
   CHECK(t.errorOf("pair_style hybrid/overlay sph/idealgas lj/cut 2.5") ==
         "ERROR: pair_style hybrid/overlay: expected one of LAMMPS's SPH pair styles (sph/rhosum, "
-        "sph/idealgas, sph/taitwater, sph/taitwater/morris, sph/heatconduction), got 'lj/cut' "
+        "sph/idealgas, sph/taitwater, sph/taitwater/morris, sph/heatconduction, sph/lj), got "
+        "'lj/cut' "
         "(in.test:1)");
   CHECK(t.errorOf("pair_style hybrid sph/rhosum 1 sph/idealgas") ==
         "ERROR: pair_style hybrid: sph maps pair_style hybrid with one style only (each pair of "

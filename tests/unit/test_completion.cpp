@@ -19,8 +19,8 @@ TEST_CASE("command names complete first on a line", "[completion]") {
 TEST_CASE("style names complete after the command that names them", "[completion]") {
   Session session(commandRegistry());
   CHECK(completeWord(session, "pair_style ", "s").candidates ==
-        std::vector<std::string>{"sph", "sph/heatconduction", "sph/idealgas", "sph/rhosum",
-                                 "sph/taitwater", "sph/taitwater/morris"});
+        std::vector<std::string>{"sph", "sph/heatconduction", "sph/idealgas", "sph/lj",
+                                 "sph/rhosum", "sph/taitwater", "sph/taitwater/morris"});
   CHECK(completeWord(session, "pair_style ", "sph/h").candidates ==
         std::vector<std::string>{"sph/heatconduction"});
   CHECK(completeWord(session, "help ", "pair_s").candidates ==
