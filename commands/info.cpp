@@ -23,8 +23,7 @@ std::string pairText(const System& s) {
   PhysicsConfig config;
   for (const auto& fix : pairStyleFixes(p)) fix->contribute(config);
   for (const auto& fix : s.fixes) fix->contribute(config);
-  return out + fmt::format("  pair loop: {}\n",
-                           describePairLoop(p, config, s.dimension, !s.allPairsInteract()));
+  return out + fmt::format("  pair loop: {}\n", describePairLoop(p, config, s.dimension));
 }
 
 // The box, lattice and regions of the scene, one line each.
@@ -126,9 +125,9 @@ Entry infoEntry() {
           R"help(Prints the current state: the system (units, dimension, step, time, timestep), the
 particles and groups, the fixes, the pair style with all its parameters, and the variables.
 Without a topic it prints them all. Under the pair style, "pair loop" names the loop a run
-would take: kernel, dimension, over cluster pairs (or the index list where some type pairs do
-not interact), and whether the scene's terms have a compiled loop of their own or take the
-slower generic one.
+would take: kernel, dimension, over cluster pairs (without the pairs of types that
+pair_coeff leaves out), and whether the scene's terms have a compiled loop of their own or
+take the slower generic one.
 
 Examples:
   info

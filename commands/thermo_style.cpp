@@ -92,7 +92,7 @@ Styles:
     rhomin, rhomax   smallest and largest density (kg/m^3)
     pmin, pmax       smallest and largest pressure (Pa)
     vmax    the largest speed (m/s)
-    neigh   candidate pairs the pair loop visits (its tiles' lanes, or the index list's)
+    neigh   candidate pairs the pair loop visits (its tiles' lanes)
     cpu     seconds since the run began
     tps     steps per second of wall time
     temp    the kinetic temperature 2 KE / (dof k_B) in K, dof = dimension x particles - the

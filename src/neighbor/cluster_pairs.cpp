@@ -35,20 +35,34 @@ double columnGap2(const CellGrid& grid, const Bounds& box, int c, int d) {
 }
 }  // namespace
 
-void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension, double cutoff) {
+void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension, double cutoff,
+                         const std::vector<bool>* interacts, int ntypes) {
   const auto& dims = grid.dims();
   const auto& start = grid.start();
   const std::vector<std::uint32_t>& order = grid.order();
   const size_t columns = static_cast<size_t>(dims[1]) * dims[2];
   const auto columnBegin = [&](size_t column) { return start[column * dims[0]]; };
 
-  // Clusters: each column cut into runs of kClusterSize positions, the last one shorter.
+  // Clusters: each column cut into runs of kClusterSize positions, the last one shorter, and
+  // with a type filter also where the type changes.
+  const auto typeAt = [&](std::uint32_t s) { return P.type[order[s]]; };
   std::vector<std::uint32_t> firstCluster(columns + 1);
   clusterStart_.clear();
   for (size_t column = 0; column < columns; ++column) {
     firstCluster[column] = static_cast<std::uint32_t>(clusterStart_.size());
-    for (std::uint32_t s = columnBegin(column); s < columnBegin(column + 1); s += kClusterSize) {
+    const std::uint32_t end = columnBegin(column + 1);
+    for (std::uint32_t s = columnBegin(column); s < end;) {
       clusterStart_.push_back(s);
+      std::uint32_t next = std::min<std::uint32_t>(s + kClusterSize, end);
+      if (interacts) {
+        for (std::uint32_t k = s + 1; k < next; ++k) {
+          if (typeAt(k) != typeAt(s)) {
+            next = k;
+            break;
+          }
+        }
+      }
+      s = next;
     }
   }
   firstCluster[columns] = static_cast<std::uint32_t>(clusterStart_.size());
@@ -134,12 +148,25 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
           const std::uint32_t first = start[grid.index(b0, cy, cz)];
           const std::uint32_t last = start[grid.index(b1, cy, cz) + 1];
           if (first == last) continue;
-          const std::uint32_t j0 =
-              firstCluster[column] + (first - columnBegin(column)) / kClusterSize;
-          const std::uint32_t j1 =
-              firstCluster[column] + (last - 1 - columnBegin(column)) / kClusterSize;
+          // The clusters that hold positions first and last - 1: by arithmetic where every
+          // cluster but a column's last is full, by search where types cut them.
+          const auto clusterHolding = [&](std::uint32_t position) {
+            if (!interacts) {
+              return firstCluster[column] + (position - columnBegin(column)) / kClusterSize;
+            }
+            const auto from = clusterStart_.begin() + firstCluster[column];
+            const auto to = clusterStart_.begin() + firstCluster[column + 1];
+            return static_cast<std::uint32_t>(std::upper_bound(from, to, position) -
+                                              clusterStart_.begin() - 1);
+          };
+          const std::uint32_t j0 = clusterHolding(first), j1 = clusterHolding(last - 1);
           for (std::uint32_t j = j0; j <= j1; ++j) {
             if (gap2(box, bounds[j], dimension) >= cut2) continue;
+            if (interacts &&
+                !(*interacts)[static_cast<size_t>(typeAt(clusterStart_[c]) * (ntypes + 1) +
+                                                  typeAt(clusterStart_[j]))]) {
+              continue;
+            }
             const bool sameChunk = chunkOf[j] == static_cast<std::uint32_t>(k);
             // A cluster of ghosts only keeps no sums: it is met only for its owned partners'
             // shares, which Newton's third law gives them.

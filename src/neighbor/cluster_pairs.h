@@ -27,8 +27,12 @@ class ClusterPairs {
   static constexpr int kClusterSize = 8;
 
   // `order` sorts the particles (owned and ghosts) by the cells of `grid`, whose columns are
-  // the runs of cells along x (of any width across in y and z).
-  void build(const Particles& particles, const CellGrid& grid, int dimension, double cutoff);
+  // the runs of cells along x (of any width across in y and z). With `interacts` (pair_coeff's
+  // pairs of types, interacts[I * (ntypes + 1) + J]; null: all interact) a cluster also ends
+  // where the type changes along its column, so that each holds one type, and the tiles of
+  // types that do not interact are left out: the loop then needs no test of its own.
+  void build(const Particles& particles, const CellGrid& grid, int dimension, double cutoff,
+             const std::vector<bool>* interacts = nullptr, int ntypes = 0);
 
   size_t clusters() const { return clusterStart_.size() - 1; }
   // Cluster c holds sorted positions clusterStart(c) .. clusterStart(c + 1) - 1.

@@ -36,13 +36,14 @@ Vec3 NeighborRanges::cellSize(const Particles& P, int dimension, double cutoff) 
   return Vec3(0.125 * cutoff, across, across);
 }
 
-void NeighborRanges::build(const Particles& P, int dimension, double cutoff) {
+void NeighborRanges::build(const Particles& P, int dimension, double cutoff,
+                           const std::vector<bool>* interacts, int ntypes) {
   cutoff_ = cutoff;
   grid_.build(P.x, P.size(), dimension, cellSize(P, dimension, cutoff));
   const std::vector<std::uint32_t>& order = grid_.order();
   identity_ = true;
   for (size_t k = 0; k < order.size() && identity_; ++k) identity_ = order[k] == k;
-  clusters_.build(P, grid_, dimension, cutoff);
+  clusters_.build(P, grid_, dimension, cutoff, interacts, ntypes);
 }
 
 }  // namespace sph

@@ -13,10 +13,12 @@ namespace sph {
 // particles is across: cellSize), and, within a column, into bins an eighth of a cutoff wide
 // along x. Consecutive sorted positions are then close in space, so the sorted order cut into
 // short pieces gives compact clusters, and the cluster pairs within the cutoff (ClusterPairs)
-// hold every pair of particles within it.
+// hold every pair of particles within it (of the pairs of types that interact, with
+// `interacts`: ClusterPairs::build).
 class NeighborRanges {
  public:
-  void build(const Particles& particles, int dimension, double cutoff);
+  void build(const Particles& particles, int dimension, double cutoff,
+             const std::vector<bool>* interacts = nullptr, int ntypes = 0);
 
   // Sorted position k holds particle order()[k].
   const std::vector<std::uint32_t>& order() const { return grid_.order(); }

@@ -126,7 +126,8 @@ void NeighborManager::rebuild(System& system) {
   } else {
     createPeriodicGhosts(P, system.box, system.dimension, cutoff);
   }
-  ranges_.build(P, system.dimension, cutoff);
+  ranges_.build(P, system.dimension, cutoff,
+                system.allPairsInteract() ? nullptr : &system.interacts, system.ntypes);
   if (needList_) list_.build(P, system.dimension, cutoff, system.interacts, system.ntypes);
   NeighborBuildRecord& record = system.lastBuild;
   record.positions = P.x.prefix(P.owned());
@@ -137,7 +138,7 @@ void NeighborManager::rebuild(System& system) {
 }
 
 double NeighborManager::candidatePairs() const {
-  return static_cast<double>(pairsUseList_ ? list_.pairs() : ranges_.clusters().tilePairs());
+  return static_cast<double>(ranges_.clusters().tilePairs());
 }
 
 bool NeighborManager::due(const System& system) const {

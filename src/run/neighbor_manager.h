@@ -15,20 +15,17 @@ namespace sph {
 // N delay M check yes|no: with check, only when some particle has moved more than half the
 // skin since the last build). A rebuild wraps periodic coordinates, shrink-wraps `s`
 // boundaries, reorders the owned particles by cell for memory locality, makes the periodic
-// ghosts and, at cutoff 2h + skin, builds the cluster pairs that the pair loop reads and, only
-// where the scene needs it, the index list: for fixes that read neighbours (summation density,
-// Shepard, shifting) and for type pairs that do not interact (pair_coeff), which cluster pairs
-// cannot leave out. The positions and step of the last build live in System::lastBuild, so that
-// they outlast the run.
+// ghosts and, at cutoff 2h + skin, builds the cluster pairs that the pair loop reads (without
+// the pairs of types that do not interact, pair_coeff) and, only where the scene needs it, the
+// index list, for fixes that read neighbours (summation density, Shepard, shifting). The positions
+// and step of the last build live in System::lastBuild, so that they outlast the run.
 class NeighborManager {
  public:
-  // listForFixes: a fix reads the list; listForPairs: the pair loop must use it;
-  // ghostsForFixes: a fix reads neighbours before the forces (updateDensity), so the ghosts
-  // are refreshed for it after the particles move.
-  void configure(double support, double skin, bool listForFixes, bool listForPairs,
-                 bool ghostsForFixes) {
+  // listForFixes: a fix reads the list; ghostsForFixes: a fix reads neighbours before the
+  // forces (updateDensity), so the ghosts are refreshed for it after the particles move.
+  void configure(double support, double skin, bool listForFixes, bool ghostsForFixes) {
     support_ = support, skin_ = skin;
-    needList_ = listForFixes || listForPairs, pairsUseList_ = listForPairs;
+    needList_ = listForFixes;
     ghostsForFixes_ = ghostsForFixes;
   }
   // fix balance: rebalance the subdomains at rebuilds on this schedule (several MPI ranks).
@@ -49,7 +46,6 @@ class NeighborManager {
   // beforeRebuild, if given, is called just before one.
   bool update(System& system, bool force, const std::function<void()>& beforeRebuild = {});
   bool hasList() const { return needList_; }
-  bool pairsUseList() const { return pairsUseList_; }
   const NeighborList& list() const { return list_; }  // empty unless hasList()
   const NeighborRanges& ranges() const { return ranges_; }
   // The reordering of the owned particles by the last rebuild (see Particles::permuteOwned).
@@ -64,7 +60,7 @@ class NeighborManager {
 
   NeighborList list_;
   NeighborRanges ranges_;
-  bool needList_ = false, pairsUseList_ = false, neighborsReplayed_ = false;
+  bool needList_ = false, neighborsReplayed_ = false;
   bool ghostsForFixes_ = false;
   std::vector<std::uint32_t> lastPermutation_;
   double support_ = 0.0, skin_ = 0.0;

@@ -127,10 +127,7 @@ void Runner::setup() {
   agreeOnFailure(world(), [&] { checkReadyToRun(system_, config_); });
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);
-  // Cluster pairs hold every pair within the cutoff; only the index list can leave out type
-  // pairs.
   neighbors_.configure(support, listCutoff(system_) - support, config_.neighborList,
-                       !system_.allPairsInteract(),
                        config_.neighborList || config_.neighborsBeforeForces);
   neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
@@ -156,13 +153,8 @@ void Runner::computeForces(RunContext& context, bool virial) {
 void Runner::pairForces(Particles& P, bool virial) {
   double share = 0.0;
   double* const w = virial ? &share : nullptr;
-  if (neighbors_.pairsUseList()) {
-    computePairForces(P, neighbors_.list(), *system_.pair, config_, system_.dimension, deltaP_,
-                      pairArrays_, PairLoopPath::Compiled, w);
-  } else {
-    computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
-                      pairArrays_, PairLoopPath::Compiled, w);
-  }
+  computePairForces(P, neighbors_.ranges(), *system_.pair, config_, system_.dimension, deltaP_,
+                    pairArrays_, PairLoopPath::Compiled, w);
   if (virial) system_.pairVirial = {system_.step, world().sum(share)};
 }
 
@@ -278,9 +270,8 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     ~EndRun() { budget.endRun(); }
   } endRun{threads};
   setup();
-  RunContext context{system_,           session_.log(),
-                     neighbors_.list(), config_,
-                     deltaP_,           neighbors_.pairsUseList() ? nullptr : &neighbors_.ranges()};
+  RunContext context{system_, session_.log(), neighbors_.list(),
+                     config_, deltaP_,        &neighbors_.ranges()};
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
   // corrected state at the end of the last step they would differ, so a run that continues
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
@@ -319,8 +310,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
         : neighbors_.neighborsReplayed() ? "; continues the last run (its neighbours and forces)"
                                          : "; continues the last run (its forces; neighbours "
                                            "built anew)"));
-    log.message("Pair loop: " + describePairLoop(*system_.pair, config_, system_.dimension,
-                                                 neighbors_.pairsUseList()));
+    log.message("Pair loop: " + describePairLoop(*system_.pair, config_, system_.dimension));
     log.message(thermoHeader(system_, system_.thermo, stats_, host));
   }
   output(firstChunk, firstChunk);

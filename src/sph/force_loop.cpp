@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "sph/kernels.h"
@@ -106,18 +107,21 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
 }
 }  // namespace
 
-std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                             bool indexList) {
+std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config,
+                             int dimension) {
   const unsigned terms = PairTermTypes::active({pair, config, dimension, 0.0});
   std::string names;
+  // The pressure force is every scene's but LAMMPS's heat conduction and summation alone: named
+  // only where it is missing.
   PairTermTypes::forEach([&]<typename Term>() {
-    if (terms & PairTermTypes::bit<Term>()) {
+    if (!std::is_same_v<Term, PressureTerm> && (terms & PairTermTypes::bit<Term>())) {
       names += (names.empty() ? "" : " + ") + std::string(Term::kName);
     }
   });
-  if (names.empty()) names = "pressure only";
-  return fmt::format("{} {}D over {}, {} {}", kernelName(pair.kernel), dimension,
-                     indexList ? "the index list" : "cluster pairs",
+  const bool pressure = terms & PairTermTypes::bit<PressureTerm>();
+  if (names.empty()) names = pressure ? "pressure only" : "nothing";
+  if (!pressure) names += " (no pressure force)";
+  return fmt::format("{} {}D over cluster pairs, {} {}", kernelName(pair.kernel), dimension,
                      isCompiled(terms) ? "compiled for" : "generic loop (not compiled) for", names);
 }
 

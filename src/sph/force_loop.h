@@ -44,10 +44,9 @@ void computePairForces(Particles& particles, const NeighborList& neighbors,
                        const PairSphParams& pair, const PhysicsConfig& config, int dimension,
                        double deltaP);
 
-// Which loop a scene runs, for the run header: kernel, dimension, traversal, and whether its
-// terms have a compiled loop or take the generic one.
-std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension,
-                             bool indexList);
+// Which loop a scene runs, for the run header: kernel, dimension, and whether its terms have a
+// compiled loop or take the generic one (runs take the cluster pairs).
+std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& config, int dimension);
 
 // Whether the scene's pair terms give de/dt, so that e evolves.
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension);

@@ -22,37 +22,37 @@ namespace sph::pair_loop {
 // combination that matters for speed is one more entry here.
 inline constexpr unsigned kCompiledTerms[] = {
     // pressure only
-    termBits<>,
+    termBits<PressureTerm>,
     // summation density
-    termBits<ArtificialViscosityTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm>,
     // summation density (Taylor–Green)
-    termBits<LaminarViscosityTerm>,
+    termBits<PressureTerm, LaminarViscosityTerm>,
     // summation density (tension)
-    termBits<TensileCorrectionTerm, LaminarViscosityTerm>,
+    termBits<PressureTerm, TensileCorrectionTerm, LaminarViscosityTerm>,
     // the bench without optional terms
-    termBits<ContinuityTerm>,
+    termBits<PressureTerm, ContinuityTerm>,
     // dam breaks, tanks, drops
-    termBits<ArtificialViscosityTerm, ContinuityTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>,
     // the bench's terms sweep
-    termBits<ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
     // Poiseuille, Couette, Taylor–Green
-    termBits<LaminarViscosityTerm, ContinuityTerm>,
+    termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm>,
     // the bench's terms sweep
-    termBits<ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
     // δ-SPH dam breaks
-    termBits<ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
     // δ-SPH Taylor–Green
-    termBits<LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
     // shocks (summation density)
-    termBits<ArtificialViscosityTerm, EnergyTerm>,
+    termBits<PressureTerm, ArtificialViscosityTerm, EnergyTerm>,
     // shocks (continuity)
-    termBits<ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
-    // heat conduction in a fixed body (LAMMPS's sph/heatconduction)
+    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    // heat conduction in a fixed body (LAMMPS's sph/heatconduction: no force)
     termBits<HeatConductionTerm>,
     // LAMMPS's sph/idealgas
-    termBits<LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    termBits<PressureTerm, LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
     // LAMMPS's sph/taitwater and sph/taitwater/morris
-    termBits<LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
+    termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.

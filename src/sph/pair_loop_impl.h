@@ -35,7 +35,11 @@ class PairTerms {
                         soundSpeed = reads.soundSpeed, volumes = reads.volume,
                         internalEnergy = reads.internalEnergy;
   static constexpr bool byMass = writes.densityByMass, byVolume = writes.densityByVolume,
-                        density = writes.density(), energy = writes.energy;
+                        density = writes.density(), energy = writes.energy,
+                        momentum = writes.momentum;
+  // The pressure force: compiled in, or in the generic loop weighted by PressureTerm::weight.
+  static constexpr bool pressure = (kBits & PairTermTypes::bit<PressureTerm>()) != 0;
+  static_assert(PairTermTypes::bit<PressureTerm>() == 1, "PressureTerm is the first term");
   static constexpr bool z = Dim == 3;
 
   explicit PairTerms(const LoopData& d)
@@ -103,11 +107,17 @@ class PairTerms {
     if constexpr (soundSpeed) l.cA = a.c, l.cB = c[b];
     if constexpr (internalEnergy) l.eA = a.e, l.eB = e[b];
     l.mA = a.mass, l.mB = mass[b];
-    l.scalar = l.prA + l.prB;
+    if constexpr (generic) {
+      l.scalar = std::get<0>(terms_).weight * (l.prA + l.prB);
+    } else {
+      l.scalar = pressure ? l.prA + l.prB : 0.0;
+    }
     std::apply([&](const auto&... term) { (term.scalar(l, kernel), ...); }, terms_);
-    const double pressure = l.scalar * l.F;
-    l.s0 = -pressure * l.dx0, l.s1 = -pressure * l.dx1;
-    if constexpr (z) l.s2 = -pressure * l.dx2;
+    if constexpr (momentum) {
+      const double p = l.scalar * l.F;
+      l.s0 = -p * l.dx0, l.s1 = -p * l.dx1;
+      if constexpr (z) l.s2 = -p * l.dx2;
+    }
     std::apply([&](const auto&... term) { (term.rates(l, kernel), ...); }, terms_);
     return l;
   }
@@ -117,8 +127,10 @@ class PairTerms {
     const PairLane p = pieces(a, b, valid);
     const double mb = mass[b];
     Sums out;
-    out.f0 = mb * p.s0, out.f1 = mb * p.s1;
-    if constexpr (z) out.f2 = mb * p.s2;
+    if constexpr (momentum) {
+      out.f0 = mb * p.s0, out.f1 = mb * p.s1;
+      if constexpr (z) out.f2 = mb * p.s2;
+    }
     if constexpr (byMass) out.drho += mb * p.densityByMass;
     if constexpr (byVolume) out.drho += p.densityByVolume * volume[b];
     if constexpr (energy) out.de = mb * p.energyA;
@@ -168,8 +180,10 @@ class PairTerms {
         const bool valid = (k >= lo) & (k < hi) & (!Newton | (b > a));
         const PairLane p = pieces(ca, b, valid);
         const double mb = mass[b];
-        s0[k] += mb * p.s0, s1[k] += mb * p.s1;
-        if constexpr (z) s2[k] += mb * p.s2;
+        if constexpr (momentum) {
+          s0[k] += mb * p.s0, s1[k] += mb * p.s1;
+          if constexpr (z) s2[k] += mb * p.s2;
+        }
         double rhoA = 0.0, rhoB = 0.0;
         if constexpr (byMass) rhoA += mb * p.densityByMass, rhoB += ca.mass * p.densityByMass;
         if constexpr (byVolume) {
@@ -178,8 +192,10 @@ class PairTerms {
         if constexpr (density) sRho[k] += rhoA;
         if constexpr (energy) sE[k] += mb * p.energyA;
         if constexpr (Newton) {
-          r0[k] -= ca.mass * p.s0, r1[k] -= ca.mass * p.s1;
-          if constexpr (z) r2[k] -= ca.mass * p.s2;
+          if constexpr (momentum) {
+            r0[k] -= ca.mass * p.s0, r1[k] -= ca.mass * p.s1;
+            if constexpr (z) r2[k] -= ca.mass * p.s2;
+          }
           if constexpr (density) rRho[k] += rhoB;
           if constexpr (energy) rE[k] += ca.mass * p.energyB;
         }
@@ -189,8 +205,10 @@ class PairTerms {
       // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
       for (int k = lo; k < hi; ++k) {
         const std::int64_t b = window + k;
-        out.f0[b] += r0[k], out.f1[b] += r1[k];
-        if constexpr (z) out.f2[b] += r2[k];
+        if constexpr (momentum) {
+          out.f0[b] += r0[k], out.f1[b] += r1[k];
+          if constexpr (z) out.f2[b] += r2[k];
+        }
         if constexpr (density) out.drho[b] += rRho[k];
         if constexpr (energy) out.de[b] += rE[k];
       }
@@ -209,8 +227,10 @@ class PairTerms {
     ClusterSums acc;
     for (int i = 0; i < iLength; ++i) {
       for (int k = 0; k < kTile; ++k) {
-        acc.f0[i][k] = 0.0, acc.f1[i][k] = 0.0;
-        if constexpr (z) acc.f2[i][k] = 0.0;
+        if constexpr (momentum) {
+          acc.f0[i][k] = 0.0, acc.f1[i][k] = 0.0;
+          if constexpr (z) acc.f2[i][k] = 0.0;
+        }
         if constexpr (density) acc.drho[i][k] = 0.0;
         if constexpr (energy) acc.de[i][k] = 0.0;
       }
@@ -229,13 +249,17 @@ class PairTerms {
       const std::int64_t a = iStart + i;
       double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
       for (int k = 0; k < kTile; ++k) {
-        f0 += acc.f0[i][k], f1 += acc.f1[i][k];
-        if constexpr (z) f2 += acc.f2[i][k];
+        if constexpr (momentum) {
+          f0 += acc.f0[i][k], f1 += acc.f1[i][k];
+          if constexpr (z) f2 += acc.f2[i][k];
+        }
         if constexpr (density) drho += acc.drho[i][k];
         if constexpr (energy) de += acc.de[i][k];
       }
-      out.f0[a] += f0, out.f1[a] += f1;
-      if constexpr (z) out.f2[a] += f2;
+      if constexpr (momentum) {
+        out.f0[a] += f0, out.f1[a] += f1;
+        if constexpr (z) out.f2[a] += f2;
+      }
       if constexpr (density) out.drho[a] += drho;
       if constexpr (energy) out.de[a] += de;
     }
@@ -280,7 +304,11 @@ class PairTerms {
     for (std::int64_t a = s0; a < s1; ++a) {
       const size_t i = order[a];
       if (i >= owned) continue;
-      P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
+      if constexpr (momentum) {
+        P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
+      } else {
+        P.f[i] = Vec3::Zero();
+      }
       if constexpr (density) {
         if (storeDensity) P.drho[i] = s.drho[a];
       }
@@ -357,8 +385,10 @@ void clusterLoop(const LoopData& d) {
     const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
     const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
     for (std::int64_t a = s0; a < s1; ++a) {
-      out.f0[a] = 0.0, out.f1[a] = 0.0;
-      if constexpr (z) out.f2[a] = 0.0;
+      if constexpr (Evaluator::momentum) {
+        out.f0[a] = 0.0, out.f1[a] = 0.0;
+        if constexpr (z) out.f2[a] = 0.0;
+      }
       if constexpr (density) out.drho[a] = 0.0;
       if constexpr (energy) out.de[a] = 0.0;
     }

@@ -22,6 +22,31 @@ void addGhosts(Particles& P, int perSide, double dx) {
   }
   P.refreshGhosts();
 }
+
+// shares[p * n + q]: how often particle p receives the share of its pair with q from the
+// tiles (Newton's third law: both shares of a pair from one lane).
+std::vector<std::uint8_t> shareCounts(const NeighborRanges& ranges, size_t n) {
+  const ClusterPairs& clusters = ranges.clusters();
+  std::vector<std::uint8_t> shares(n * n, 0);
+  const auto& order = ranges.order();
+  for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      for (std::uint32_t t = clusters.tileBegin(c); t < clusters.tileEnd(c); ++t) {
+        const std::uint32_t j = chunk.tiles[t];
+        const bool newton = t < clusters.newtonEnd(c);
+        for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1); ++a) {
+          if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
+          for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1); ++b) {
+            if (newton && b <= a) continue;
+            ++shares[order[a] * n + order[b]];
+            if (newton) ++shares[order[b] * n + order[a]];
+          }
+        }
+      }
+    }
+  }
+  return shares;
+}
 }  // namespace
 
 TEST_CASE("cluster pairs give every owned particle each neighbour's share exactly once",
@@ -41,28 +66,7 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
         const ClusterPairs& clusters = ranges.clusters();
         REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
         const size_t n = P.size();
-        // shares[p * n + q]: how often particle p receives the share of its pair with q.
-        std::vector<std::uint8_t> shares(n * n, 0);
-        const auto& order = ranges.order();
-        for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
-          for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-            const std::uint32_t t0 = clusters.tileBegin(c), t1 = clusters.tileEnd(c);
-            for (std::uint32_t t = t0; t < t1; ++t) {
-              const std::uint32_t j = chunk.tiles[t];
-              const bool newton = t < clusters.newtonEnd(c);
-              for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1);
-                   ++a) {
-                if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
-                for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1);
-                     ++b) {
-                  if (newton && b <= a) continue;
-                  ++shares[order[a] * n + order[b]];
-                  if (newton) ++shares[order[b] * n + order[a]];
-                }
-              }
-            }
-          }
-        }
+        const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
         size_t pairs = 0;
         for (size_t p = 0; p < P.owned(); ++p) {
           for (size_t q = 0; q < n; ++q) {
@@ -87,6 +91,54 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
   }
 }
 
+TEST_CASE("cluster pairs leave out the pairs of types that do not interact, and only those",
+          "[neighbor]") {
+  // Three types: 1 and 2 in bands (long runs along a column), 3 scattered among them (one in
+  // five, so clusters are cut often); pair_coeff 1 3 none and 2 2 none.
+  for (int dimension : {2, 3}) {
+    INFO(dimension << "D");
+    const double dx = 0.001, cutoff = 2.86 * dx;
+    const int perSide = dimension == 2 ? 60 : 16;
+    Particles P = randomPatch(dimension, perSide, dx, 7);
+    for (size_t i = 0; i < P.owned(); ++i) {
+      P.type[i] = i % 5 == 0 ? 3 : (P.x[i][1] < 0.5 * perSide * dx ? 1 : 2);
+    }
+    addGhosts(P, perSide, dx);
+    const int ntypes = 3;
+    std::vector<bool> interacts(16, true);
+    const auto none = [&](int a, int b) { interacts[a * 4 + b] = interacts[b * 4 + a] = false; };
+    none(1, 3), none(2, 2);
+    NeighborRanges ranges;
+    ranges.build(P, dimension, cutoff, &interacts, ntypes);
+    const ClusterPairs& clusters = ranges.clusters();
+    // Every cluster holds one type.
+    for (size_t c = 0; c < clusters.clusters(); ++c) {
+      for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1); ++a) {
+        REQUIRE(P.type[ranges.order()[a]] == P.type[ranges.order()[clusters.clusterStart(c)]]);
+      }
+    }
+    const size_t n = P.size();
+    const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
+    size_t kept = 0, left = 0;
+    for (size_t p = 0; p < P.owned(); ++p) {
+      for (size_t q = 0; q < n; ++q) {
+        const std::uint8_t count = shares[p * n + q];
+        // A tile's lanes beyond the cutoff are masked by the loop: those may be met (once).
+        const bool within = q != p && (P.x[p] - P.x[q]).norm() < cutoff;
+        const bool typesInteract = interacts[P.type[p] * 4 + P.type[q]];
+        const bool wanted = within && typesInteract;
+        if (count > 1 || (wanted && count != 1) || (!typesInteract && count != 0)) {
+          FAIL("particle " << p << " (type " << P.type[p] << ") gets its pair with " << q
+                           << " (type " << P.type[q] << ") " << +count << " times");
+        }
+        kept += wanted, left += within && !typesInteract;
+      }
+    }
+    CHECK(kept > 4 * P.owned());
+    CHECK(left > 4 * P.owned());
+  }
+}
+
 TEST_CASE("the pair loop over cluster pairs equals the loop over the index list",
           "[neighbor][pair]") {
   for (int dimension : {2, 3}) {
@@ -94,11 +146,22 @@ TEST_CASE("the pair loop over cluster pairs equals the loop over the index list"
       // Every term (the generic loop) and the dam break's terms (a compiled loop).
       for (const bool everyTerm : {true, false}) {
         for (bool ghosts : {false, true}) {
+          // typed: three types, pair_coeff 1 3 none (types 1 and 2 in bands, 3 scattered).
+          const bool typed = ghosts != everyTerm;
           INFO(dimension << "D, kernel " << static_cast<int>(kernel) << (ghosts ? ", ghosts" : "")
-                         << (everyTerm ? ", every term" : ", artVisc + continuity"));
+                         << (everyTerm ? ", every term" : ", artVisc + continuity")
+                         << (typed ? ", types 1 and 3 apart" : ""));
           const double dx = 0.001;
           const int perSide = dimension == 2 ? 60 : 16;
           Particles byList = randomPatch(dimension, perSide, dx, 5);
+          std::vector<bool> interacts;
+          if (typed) {
+            for (size_t i = 0; i < byList.owned(); ++i) {
+              byList.type[i] = i % 5 == 0 ? 3 : (byList.x[i][1] < 0.5 * perSide * dx ? 1 : 2);
+            }
+            interacts.assign(16, true);
+            interacts[1 * 4 + 3] = interacts[3 * 4 + 1] = false;
+          }
           if (ghosts) {
             addGhosts(byList, perSide, dx);
             REQUIRE(byList.ghosts() > 0);
@@ -118,10 +181,10 @@ TEST_CASE("the pair loop over cluster pairs equals the loop over the index list"
           Particles byClusters = byList;
           const double cutoff = 2.2 * pair.h;
           NeighborList list;
-          list.build(byList, dimension, cutoff, {}, 0);
+          list.build(byList, dimension, cutoff, interacts, typed ? 3 : 0);
           computePairForces(byList, list, pair, config, dimension, dx);
           NeighborRanges ranges;
-          ranges.build(byClusters, dimension, cutoff);
+          ranges.build(byClusters, dimension, cutoff, typed ? &interacts : nullptr, 3);
           PairArrays arrays;
           computePairForces(byClusters, ranges, pair, config, dimension, dx, arrays);
           double fScale = 0.0, rhoScale = 0.0, eScale = 0.0;

@@ -12,6 +12,7 @@ template <bool LocalSoundSpeed>
 struct ArtificialViscosityTermOf : PairTermBase {
   static constexpr const char* kName = LocalSoundSpeed ? "artVisc (c_a + c_b)/2" : "artVisc";
   static constexpr TermReads kReads{.velocity = true, .soundSpeed = LocalSoundSpeed};
+  static constexpr TermWrites kWrites{.momentum = true};
   static bool active(const PairTermSource& s) {
     return s.pair.artVisc.has_value() && s.pair.artVisc->localSoundSpeed == LocalSoundSpeed;
   }

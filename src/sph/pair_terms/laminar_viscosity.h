@@ -11,6 +11,7 @@ template <bool Lammps>
 struct LaminarViscosityTermOf : PairTermBase {
   static constexpr const char* kName = Lammps ? "laminarVisc (LAMMPS morris)" : "laminarVisc";
   static constexpr TermReads kReads{.velocity = true};
+  static constexpr TermWrites kWrites{.momentum = true};
   static bool active(const PairTermSource& s) {
     return s.pair.laminarVisc.has_value() && s.pair.laminarVisc->lammpsForm == Lammps;
   }

@@ -42,13 +42,14 @@ struct TermReads {
   }
 };
 
-// The sums a term adds to beyond the momentum equation's: which rates the loop then stores.
+// The sums a term adds to: which rates the loop then computes and stores (momentum: the
+// forces; without any term that has it, f is zero).
 struct TermWrites {
-  bool densityByMass = false, densityByVolume = false, energy = false;
+  bool densityByMass = false, densityByVolume = false, energy = false, momentum = false;
   constexpr bool density() const { return densityByMass || densityByVolume; }
   constexpr TermWrites operator|(const TermWrites& o) const {
     return {densityByMass || o.densityByMass, densityByVolume || o.densityByVolume,
-            energy || o.energy};
+            energy || o.energy, momentum || o.momentum};
   }
 };
 

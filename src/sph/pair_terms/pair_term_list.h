@@ -12,6 +12,7 @@
 #include "sph/pair_terms/heat_conduction.h"
 #include "sph/pair_terms/laminar_viscosity.h"
 #include "sph/pair_terms/pair_term.h"
+#include "sph/pair_terms/pressure.h"
 #include "sph/pair_terms/tensile_correction.h"
 
 namespace sph::pair_loop {
@@ -54,9 +55,10 @@ struct TermList {
   }
 };
 
-using PairTermTypes = TermList<ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm,
-                               ContinuityTerm, EnergyTerm, DensityDiffusionTerm, HeatConductionTerm,
-                               LocalArtificialViscosityTerm, LammpsLaminarViscosityTerm>;
+using PairTermTypes =
+    TermList<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm,
+             ContinuityTerm, EnergyTerm, DensityDiffusionTerm, HeatConductionTerm,
+             LocalArtificialViscosityTerm, LammpsLaminarViscosityTerm>;
 
 // The combination of the given terms.
 template <typename... Terms>

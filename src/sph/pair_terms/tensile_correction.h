@@ -9,6 +9,7 @@ namespace sph::pair_loop {
 struct TensileCorrectionTerm : PairTermBase {
   static constexpr const char* kName = "tensCorr";
   static constexpr TermReads kReads{.tensileR = true};
+  static constexpr TermWrites kWrites{.momentum = true};
   static bool active(const PairTermSource& s) { return s.pair.tensCorr.has_value(); }
   static void configureArrays(PairArrays::Needs& needs, const PairTermSource& s) {
     needs.tensileEpsilon = s.pair.tensCorr ? s.pair.tensCorr->epsilon : 0.0;
