@@ -52,7 +52,8 @@ format, as LAMMPS's dump custom writes it:
   ITEM: TIMESTEP / the step / ITEM: NUMBER OF ATOMS / the count /
   ITEM: BOX BOUNDS pp pp pp (ff fixed, ss shrink-wrapped) / xlo xhi / ylo yhi / zlo zhi /
   ITEM: ATOMS FIELDS... / one line per particle
-OVITO, Pizza.py and the LAMMPS tools read it. Integers are written as integers, real numbers
+OVITO, Pizza.py and the LAMMPS tools read it; ParaView does not, so scripts/dump2vtu turns
+such files into .vtu files and a .pvd series (or write dump vtu directly). Integers are written as integers, real numbers
 as the shortest text that reads back exactly (not LAMMPS's %g, which keeps 6 digits).
 
 Arguments:
