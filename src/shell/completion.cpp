@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "app/session.h"
+#include "output/particle_fields.h"
+#include "output/thermo.h"
 
 namespace sph {
 
@@ -52,6 +54,10 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
     all = idsOf(session.system().computes);
     prefix = "c_";
     stem = partial.substr(2);
+  } else if (partial.substr(0, 2) == "f_") {
+    all = idsOf(session.system().fixes);
+    prefix = "f_";
+    stem = partial.substr(2);
   } else {
     const auto words = splitOnSpace(lineBefore);
     const size_t n = words.size();
@@ -88,12 +94,25 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
     } else if (n >= 1 && (words[n - 1] == "region" || (command == "create_box" && n == 2) ||
                           (command == "fix" && n == 4 && words[3] == "wall/region/sph"))) {
       all = regionIds(session.system());
+    } else if (command == "thermo_style" && n == 1) {
+      all = {"one", "custom"};
+    } else if (command == "thermo_style" && n >= 2 && words[1] == "custom") {
+      for (std::string_view k : thermoKeywordNames()) all.emplace_back(k);
+    } else if (command == "dump" && n >= 6 && words[3] == "custom") {
+      // The fields of dump custom: one-component particle fields and LAMMPS's coordinates.
+      for (const ParticleFieldInfo& f : particleFields()) {
+        if (f.components == 1) all.emplace_back(f.name);
+      }
+      for (const char* c : {"xs", "ys", "zs", "xu", "yu", "zu"}) all.emplace_back(c);
     } else if (command == "info" && n == 1) {
       all = {"system", "particles", "fixes", "pairs", "variables"};
     } else if (command == "echo" && n == 1) {
       all = {"none", "screen", "log", "both"};
-    } else if ((command == "include" && n == 1) || (command == "log" && n == 1) ||
-               (command == "jump" && n == 1)) {
+    } else if ((n == 1 && (command == "include" || command == "log" || command == "jump" ||
+                           command == "read_data" || command == "read_restart" ||
+                           command == "write_data" || command == "write_restart")) ||
+               (command == "write_dump" && n == 3) || (command == "restart" && n >= 2) ||
+               (command == "dump" && n == 5)) {
       result.wantsFileName = true;
       if (command == "jump") all = {"SELF"};
     }

@@ -269,6 +269,40 @@ TEST_CASE("interactive: TAB completes commands and styles", "[interactive]") {
   CHECK(t.countLines("pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)") == 1);
 }
 
+TEST_CASE("interactive: TAB completes thermo keywords, dump fields and file names",
+          "[interactive]") {
+  TempDir dir;
+  dir.write("scene.data", "LAMMPS data file\n");
+  TmuxSph t(dir);
+  REQUIRE(t.waitForPrompt(1));
+  t.type("thermo_style custom ste");
+  REQUIRE(t.waitFor(
+      [](const auto& l) { return TmuxSph::lastIn(l) == "sph> thermo_style custom ste"; }));
+  t.press("Tab");
+  t.type("rhoma");
+  t.press("Tab");
+  const bool thermo = t.waitFor([&](const auto& l) {
+    return TmuxSph::lastIn(l) == "sph> thermo_style custom step rhomax" &&
+           t.pane("#{cursor_x}") ==
+               std::to_string(std::string("sph> thermo_style custom step rhomax ").size());
+  });
+  SCREEN_INFO(t);
+  CHECK(thermo);
+  t.press("C-u");
+  t.type("dump d all custom 10 out.txt id dens");
+  t.press("Tab");
+  const bool field = t.waitFor([&](const auto& l) {
+    return TmuxSph::lastIn(l) == "sph> dump d all custom 10 out.txt id density";
+  });
+  CHECK(field);
+  t.press("C-u");
+  t.type("read_data sce");
+  t.press("Tab");
+  const bool file =
+      t.waitFor([&](const auto& l) { return TmuxSph::lastIn(l) == "sph> read_data scene.data"; });
+  CHECK(file);
+}
+
 TEST_CASE("interactive: TAB completes variable names after v_", "[interactive]") {
   TempDir dir;
   TmuxSph t(dir);

@@ -44,10 +44,32 @@ TEST_CASE("variable names complete after v_ and ${", "[completion]") {
   CHECK(completeWord(session, "next ", "").candidates == std::vector<std::string>{"h0", "height"});
 }
 
-TEST_CASE("file names are left to readline after include", "[completion]") {
+TEST_CASE("file names are left to readline where a command takes a file", "[completion]") {
   Session session(commandRegistry());
-  CHECK(completeWord(session, "include ", "sc").wantsFileName);
+  for (const char* before :
+       {"include ", "log ", "read_data ", "read_restart ", "write_data ", "write_restart ",
+        "write_dump all vtu ", "restart 100 ", "dump d all custom 10 "}) {
+    INFO(before);
+    CHECK(completeWord(session, before, "sc").wantsFileName);
+  }
   CHECK_FALSE(completeWord(session, "", "sc").wantsFileName);
+  CHECK_FALSE(completeWord(session, "dump d all custom ", "1").wantsFileName);
+}
+
+TEST_CASE("thermo keywords and dump fields complete", "[completion]") {
+  Session session(commandRegistry());
+  CHECK(completeWord(session, "thermo_style ", "").candidates ==
+        std::vector<std::string>{"custom", "one"});
+  CHECK(completeWord(session, "thermo_style custom ", "ste").candidates ==
+        std::vector<std::string>{"step"});
+  CHECK(completeWord(session, "thermo_style custom step ke ", "rho").candidates ==
+        std::vector<std::string>{"rhomax", "rhomin"});
+  CHECK(completeWord(session, "dump d all custom 10 out.txt id ", "v").candidates ==
+        std::vector<std::string>{"vx", "vy", "vz"});
+  CHECK(completeWord(session, "dump d all custom 10 out.txt id ", "xu").candidates ==
+        std::vector<std::string>{"xu"});
+  CHECK(completeWord(session, "dump d all custom 10 out.txt id ", "den").candidates ==
+        std::vector<std::string>{"density"});
 }
 
 TEST_CASE("existing IDs complete where a command expects them", "[completion]") {
@@ -65,4 +87,6 @@ TEST_CASE("existing IDs complete where a command expects them", "[completion]") 
   CHECK(completeWord(session, "uncompute ", "").candidates == std::vector<std::string>{"rmax"});
   CHECK(completeWord(session, "thermo_style custom step ", "c_r").candidates ==
         std::vector<std::string>{"c_rmax"});
+  CHECK(completeWord(session, "thermo_style custom step ", "f_f").candidates ==
+        std::vector<std::string>{"f_fall", "f_flow"});
 }
