@@ -66,6 +66,10 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
       scratch("columns.data", "title\n1 atoms\n1 atom types\nAtoms # sph\n1 1 0 0 0 0\n");
   const std::string style =
       scratch("style.data", "title\n1 atoms\n1 atom types\nAtoms # atomic\n1 1 0 0 0\n");
+  const std::string massless =
+      scratch("massless.data", "title\n1 atoms\n1 atom types\nAtoms # sph\n1 1 1000 2 1 0 0 0\n");
+  const std::string comment = scratch(
+      "comment.data", "title\n1 atoms\n1 atom types\nAtoms # sph\n1 1 1000 2 1 0 0 0 # e\n");
   const std::string bonds =
       scratch("bonds.data", "title\n1 atoms\n2 bonds\n1 atom types\nAtoms\n1 1 0 0 1 0 0 0\n");
   const std::string section = scratch(
@@ -320,6 +324,12 @@ TEST_CASE("scene commands give one exact ERROR line each", "[scene]") {
            ":5: expected ID TYPE RHO ESPH CV X Y Z [IX IY IZ] (8 or 11 values), got 6 values"},
       {"", "read_data " + style,
        "read_data: " + style + ":4: expected 'Atoms # sph', got the atom style 'atomic'"},
+      {"", "read_data " + massless,
+       "read_data: " + massless +
+           ":5: atom 1 has ESPH 2 but no mass (Masses or '# mass M'): sph keeps e = ESPH/m"},
+      {"", "read_data " + comment,
+       "read_data: " + comment +
+           ":5: expected '# mass M', 'e E' or 'cv C' pairs after the values, got 'e'"},
       {"", "read_data " + bonds,
        "read_data: " + bonds + ":3: '2 bonds' is not supported by atom_style sph (only 0 is)"},
       {"", "read_data " + section,
