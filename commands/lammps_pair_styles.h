@@ -117,6 +117,24 @@ inline double lammpsSupport(const PairSphParams& pair, const Args& args, size_t 
   return support;
 }
 
+// Words first and first + 1 are `viscosity h` of a fluid with Monaghan's viscosity on c_a + c_b
+// (sph/idealgas, sph/lj): LAMMPS's alpha, mapped to sph's as alpha_sph = 2 alpha / cRatio (2:
+// sph's mu has H = h/2; cRatio: sph's sound speed over LAMMPS's), with eta^2 = 0.01 h^2.
+// Returns the support h.
+inline double localViscosityCoefficients(PairSphParams& pair, const Args& args, size_t first,
+                                         double cRatio) {
+  const double alpha =
+      args.nonNegativeReal(first, "viscosity, LAMMPS's artificial viscosity alpha (>= 0)");
+  const double support = lammpsSupport(pair, args, first + 1);
+  const double mapped = 2.0 * alpha / cRatio;
+  requireSameCoefficient(args, first, "artificial viscosity", pair.artVisc->alpha, mapped,
+                         0.5 * cRatio * pair.artVisc->alpha, alpha);
+  pair.artVisc->alpha = mapped;
+  pair.artVisc->eta2 = 0.01 * support * support;
+  pair.h = 0.5 * support;
+  return support;
+}
+
 // pair_style PART WORDS: the part alone.
 inline void runLammpsPart(Session& session, const Args& args, const LammpsPairPart& part) {
   const size_t words = std::string(part.words).empty() ? 0 : 1;

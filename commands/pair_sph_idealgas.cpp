@@ -24,15 +24,7 @@ void add(PairSphParams& pair, const Args&, size_t) {
 // eta^2 0.01 h^2.
 void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 2, idealGasPart());
-  const double alpha =
-      args.nonNegativeReal(first, "viscosity, LAMMPS's artificial viscosity alpha (>= 0)");
-  const double support = lammpsSupport(pair, args, first + 1);
-  const double mapped = 2.0 * alpha / std::sqrt(kGamma);
-  requireSameCoefficient(args, first, "artificial viscosity", pair.artVisc->alpha, mapped,
-                         0.5 * std::sqrt(kGamma) * pair.artVisc->alpha, alpha);
-  pair.artVisc->alpha = mapped;
-  pair.artVisc->eta2 = 0.01 * support * support;
-  pair.h = 0.5 * support;
+  localViscosityCoefficients(pair, args, first, std::sqrt(kGamma));
 }
 }  // namespace
 

@@ -27,14 +27,7 @@ double longRangeCorrection(double support) {
 // rho_b) with mu = h v.r/(r^2 + 0.01 h^2); sph's mu has H = h/2, so its alpha is 2 alpha_LAMMPS.
 void coefficients(PairSphParams& pair, const Args& args, size_t first, const CoeffTypes&) {
   expectCoeffCount(args, first, 2, ljPart());
-  const double alpha =
-      args.nonNegativeReal(first, "viscosity, LAMMPS's artificial viscosity alpha (>= 0)");
-  const double support = lammpsSupport(pair, args, first + 1);
-  requireSameCoefficient(args, first, "artificial viscosity", pair.artVisc->alpha, 2.0 * alpha,
-                         0.5 * pair.artVisc->alpha, alpha);
-  pair.artVisc->alpha = 2.0 * alpha;
-  pair.artVisc->eta2 = 0.01 * support * support;
-  pair.h = 0.5 * support;
+  const double support = localViscosityCoefficients(pair, args, first, 1.0);
   pair.lammps->pressureOffset = longRangeCorrection(support);
 }
 }  // namespace

@@ -133,11 +133,34 @@ TEST_CASE("units lj: lattice takes the reduced density and thermo normalises, as
   CHECK_FALSE(t.session().system().thermo.normalize);
 }
 
-TEST_CASE("hybrid/overlay takes one fluid", "[commands][lammps]") {
+TEST_CASE(
+    "sph/lj, sph/t/atom and sph/pressure lj refuse bad words; hybrid/overlay takes one "
+    "fluid",
+    "[commands][lammps]") {
   TestSession t;
   REQUIRE_FALSE(
       t.run("dimension 2\nregion box block 0 4 0 4 -0.5 0.5 units box\n"
             "create_box 1 box\n"));
+  CHECK(t.errorOf("pair_style sph/lj 1") ==
+        "ERROR: pair_style sph/lj: expected no arguments (the coefficients go to pair_coeff I J "
+        "viscosity h), got 1 argument (unexpected '1') (in.test:1)");
+  REQUIRE_FALSE(t.run("pair_style sph/lj\n"));
+  CHECK(t.errorOf("pair_coeff * * 1.0") ==
+        "ERROR: pair_coeff: expected viscosity h after I J (pair_coeff I J viscosity h), got 1 "
+        "argument (in.test:1)");
+  CHECK(t.errorOf("pair_coeff * * -1 0.9") ==
+        "ERROR: pair_coeff: expected viscosity, LAMMPS's artificial viscosity alpha (>= 0), got "
+        "'-1' (in.test:1)");
+  REQUIRE_FALSE(t.run("pair_coeff * * 1.0 0.9\n"));
+  CHECK(t.errorOf("pair_coeff * * 0.5 0.9") ==
+        "ERROR: pair_coeff: sph keeps one artificial viscosity for all pairs of types: an "
+        "earlier pair_coeff gave 1, this one 0.5 (in.test:1)");
+  CHECK(t.errorOf("compute T all sph/t/atom 1") ==
+        "ERROR: compute sph/t/atom: expected no arguments after sph/t/atom, got 1 argument "
+        "(unexpected '1') (in.test:1)");
+  CHECK(t.errorOf("fix p all sph/pressure lj 1") ==
+        "ERROR: fix sph/pressure: expected no arguments after lj, got 1 argument (unexpected "
+        "'1') (in.test:1)");
   CHECK(t.errorOf("pair_style hybrid/overlay sph/rhosum 1 sph/idealgas sph/lj") ==
         "ERROR: pair_style hybrid/overlay: sph maps one fluid per pair style: sph/idealgas and "
         "sph/lj each give the pressure (in.test:1)");
