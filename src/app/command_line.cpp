@@ -1,8 +1,8 @@
 #include "app/command_line.h"
 
-#include <cctype>
-
 #include <fmt/format.h>
+
+#include <cctype>
 
 #include "app/registry.h"
 #include "core/variables.h"
@@ -70,6 +70,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       options.safe = true;
     } else if (flag == "-h" || flag == "-help" || flag == "--help") {
       options.help = true;
+      // -h markdown: the command reference (share/doc/commands.md) instead of the listing.
+      if (i + 1 < args.size() && args[i + 1] == "markdown") {
+        options.helpMarkdown = true;
+        ++i;
+      }
     } else if (flag == "--version" || flag == "-version") {
       options.version = true;
     } else {
@@ -96,6 +101,7 @@ std::string usageText(const Registry& registry) {
       "  -safe                      refuse the shell command and files outside the working\n"
       "                             folder (absolute paths, ..)\n"
       "  -h, --help                 this text;  --version  the version\n"
+      "  -h markdown                the whole command reference as Markdown\n"
       "\n"
       "`help NAME` inside sph explains any command or style below.\n";
   out += registryListing(registry);

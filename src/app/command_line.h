@@ -19,6 +19,7 @@ struct CommandLine {
   bool interactive = false;                                            // -interactive
   bool safe = false;                                                   // -safe
   bool help = false;                                                   // -h, --help
+  bool helpMarkdown = false;                                           // -h markdown
   bool version = false;                                                // --version
 };
 

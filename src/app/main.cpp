@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/command_line.h"
+#include "app/command_reference.h"
 #include "app/registry.h"
 #include "app/session.h"
 #include "app/version.h"
@@ -51,7 +52,9 @@ int runSph(int argc, char** argv) {
   const Registry& registry = commandRegistry();
   // (On several MPI ranks rank 0 speaks for all.)
   if (options.help) {
-    if (world().root()) std::fputs(usageText(registry).c_str(), stdout);
+    const std::string text =
+        options.helpMarkdown ? commandReferenceMarkdown(registry) : usageText(registry);
+    if (world().root()) std::fputs(text.c_str(), stdout);
     return 0;
   }
   if (options.version) {
