@@ -1,6 +1,6 @@
 """Renders a 2D .vtu frame of sph's output to a PNG (run through scripts/render-frame).
 
-Points are drawn as round splats of about one particle spacing, coloured by a point array
+Points are drawn as squares of about one particle spacing, coloured by a point array
 (p by default) with a blue-to-red map and a colour bar, on a white background: what ParaView
 shows for "Points" representation with a colour map, so the picture looks like what a user
 sees after opening the .pvd.
@@ -8,6 +8,26 @@ sees after opening the .pvd.
 import sys
 
 import vtk
+
+HEIGHT = 640  # pixels
+VIEW = 0.62  # half the picture's height over the scene's
+
+
+def particleSpacing(grid):
+    """The median distance to the nearest other particle, over up to 200 particles."""
+    locator = vtk.vtkPointLocator()
+    locator.SetDataSet(grid)
+    locator.BuildLocator()
+    nearest = vtk.vtkIdList()
+    n = grid.GetNumberOfPoints()
+    distances = []
+    for i in range(0, n, max(n // 200, 1)):
+        point = grid.GetPoint(i)
+        locator.FindClosestNPoints(2, point, nearest)
+        other = grid.GetPoint(nearest.GetId(1))
+        distances.append(sum((a - b) ** 2 for a, b in zip(point, other)) ** 0.5)
+    distances.sort()
+    return distances[len(distances) // 2] if distances else 1.0
 
 
 def main():
@@ -37,12 +57,13 @@ def main():
 
     bounds = grid.GetBounds()
     n = max(grid.GetNumberOfPoints(), 1)
-    spacing = ((bounds[1] - bounds[0]) * (bounds[3] - bounds[2]) / n) ** 0.5
+    spacing = particleSpacing(grid)
 
-    mapper = vtk.vtkPointGaussianMapper()
-    mapper.SetInputData(grid)
-    mapper.SetScaleFactor(0.6 * spacing)
-    mapper.SetSplatShaderCode("")  # plain discs
+    polydata = vtk.vtkGeometryFilter()  # the point mapper draws polygonal data
+    polydata.SetInputData(grid)
+    polydata.Update()
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(polydata.GetOutput())
     mapper.SetScalarRange(lo, hi)
     lut = vtk.vtkLookupTable()
     lut.SetHueRange(0.667, 0.0)
@@ -53,6 +74,10 @@ def main():
     mapper.SelectColorArray(field)
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
+    # Each particle a square a little over one spacing across, so that the fluid looks whole.
+    pixels = HEIGHT * spacing / (2 * VIEW * (bounds[3] - bounds[2]))
+    actor.GetProperty().SetPointSize(max(1.5, 1.4 * pixels))
+    actor.GetProperty().LightingOff()  # flat colours, as ParaView's 2D view
 
     bar = vtk.vtkScalarBarActor()
     bar.SetLookupTable(lut)
@@ -78,15 +103,18 @@ def main():
     camera.SetPosition(cx, cy, 1)
     camera.SetViewUp(0, 1, 0)
     renderer.ResetCamera()
-    camera.SetParallelScale(0.62 * (bounds[3] - bounds[2]))
-    camera.SetFocalPoint(cx, cy - 0.08 * (bounds[3] - bounds[2]), 0)
-    camera.SetPosition(cx, cy - 0.08 * (bounds[3] - bounds[2]), 1)
+    # Room below the scene for the colour bar.
+    height = bounds[3] - bounds[2]
+    camera.SetFocalPoint(cx, cy - 0.08 * height, 0)
+    camera.SetPosition(cx, cy - 0.08 * height, 10 * max(height, bounds[1] - bounds[0]))
+    camera.SetParallelScale(VIEW * height)
+    renderer.ResetCameraClippingRange()
 
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.AddRenderer(renderer)
     aspect = (bounds[1] - bounds[0]) / max(bounds[3] - bounds[2], 1e-30)
-    window.SetSize(int(640 * max(aspect, 0.6)), 640)
+    window.SetSize(int(HEIGHT * max(aspect, 0.6)), HEIGHT)
     window.Render()
 
     image = vtk.vtkWindowToImageFilter()
