@@ -54,6 +54,11 @@ void Registry::add(Entry entry) {
     throw std::logic_error("registry: " + std::string(entryKindName(entry.kind)) + " '" +
                            entry.name + "' lacks a summary, usage, help or handler");
   }
+  if ((entry.kind == EntryKind::Command) != entry.restart.has_value()) {
+    throw std::logic_error("registry: " + std::string(entryKindName(entry.kind)) + " '" +
+                           entry.name + "' " +
+                           (entry.restart ? "has a restart role" : "lacks a restart role"));
+  }
   entries_.push_back(std::move(entry));
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,16 @@ std::string_view entryKindName(EntryKind kind);
 // The command that names styles of this kind: "pair_style", "fix", "region", "dump", "compute".
 std::string_view styleCommand(EntryKind kind);
 
+// What a command leaves in the state, as restart files see it.
+enum class RestartRole {
+  Replayed,  // configures styles, fixes, outputs, settings: recorded and replayed on read
+  Scene,     // creates the box and particles (create_box, read_data): the file's scene
+             // (box, types, masses, groups, particles) is loaded where it stood
+  InScene,   // changes only what the scene snapshot holds (particles, groups, masses)
+  Stateless  // leaves nothing a restart needs (output, flow control, run, variables*)
+};
+// * variables, step, time and the time step are written to restart files directly.
+
 // One command or style: everything dispatch, help, `sph -h` and completion need. The handler
 // parses and validates all its words into a typed parameter struct before it changes state.
 struct Entry {
@@ -29,12 +40,16 @@ struct Entry {
   // which take their coefficients there) and returns whether the types interact (not after
   // LAMMPS's `none`); nullptr for a style that takes none.
   bool (*coeff)(Session& session, const Args& args) = nullptr;
+  // A command's restart role, given where it is listed (commands/command_list.h); a style has
+  // none (its command's role covers it).
+  std::optional<RestartRole> restart = std::nullopt;
 };
 
 // The one list of commands and styles.
 class Registry {
  public:
-  // Throws std::logic_error on a duplicate name of the same kind or an entry without help.
+  // Throws std::logic_error on a duplicate name of the same kind, an entry without help, or a
+  // command without a restart role (a style with one).
   void add(Entry entry);
   const Entry* find(EntryKind kind, std::string_view name) const;
   std::vector<const Entry*> entries(EntryKind kind) const;

@@ -289,11 +289,12 @@ RestartImage decode(std::string_view payload) {
 void checkJournal(const RestartImage& image, const Registry& registry) {
   size_t scenes = 0;
   for (const auto& entry : image.journal) {
-    if (entry.empty() || !registry.find(EntryKind::Command, entry[0])) {
+    const Entry* command = entry.empty() ? nullptr : registry.find(EntryKind::Command, entry[0]);
+    if (!command) {
       throw BinaryFormatError(fmt::format("its commands include '{}', which is not an sph command",
                                           entry.empty() ? "" : entry[0]));
     }
-    const RestartRole role = restartRole(entry[0]);
+    const RestartRole role = *command->restart;
     if (role != RestartRole::Replayed && role != RestartRole::Scene) {
       throw BinaryFormatError(fmt::format("its commands include '{}'", entry[0]));
     }
@@ -352,7 +353,7 @@ void distribute(System& s) {
 void apply(Session& session, RestartImage& image) {
   System& s = session.system();
   for (const auto& entry : image.journal) {
-    if (restartRole(entry[0]) == RestartRole::Scene) {
+    if (*session.registry().find(EntryKind::Command, entry[0])->restart == RestartRole::Scene) {
       if (image.scene.particles.dimension() != s.dimension ||
           (!image.lastBuild.positions.empty() &&
            image.lastBuild.positions.dimension() != s.dimension)) {

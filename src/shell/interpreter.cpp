@@ -257,11 +257,11 @@ void Interpreter::process(const std::string& raw, const std::string& where) {
                                    session_.registry().suggestion(EntryKind::Command, texts[0])),
                        0);
     }
-    const RestartRole role = restartRole(texts[0]);
+    const RestartRole role = *entry->restart;
     const bool journaled = role == RestartRole::Replayed || role == RestartRole::Scene;
     std::vector<std::string> recorded = journaled ? texts : std::vector<std::string>{};
     entry->run(session_, Args(std::move(texts)));
-    if (journaled && !session_.restoring()) session_.system().journal.record(recorded);
+    if (journaled && !session_.restoring()) session_.system().journal.record(recorded, role);
     // Only rank 0 writes, so only it can fail: every rank stops with it.
     agreeOnFailure(world(), [&] { session_.log().checkWrites(); });
   } catch (const InputError& e) {

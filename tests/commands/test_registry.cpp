@@ -26,8 +26,14 @@ TEST_CASE("registering an entry without help is refused", "[registry]") {
   Entry e{EntryKind::Command, "x", "summary", "x", "", [](Session&, const Args&) {}};
   CHECK_THROWS_WITH(r.add(e), "registry: command 'x' lacks a summary, usage, help or handler");
   e.help = "help. Example: x";
+  CHECK_THROWS_WITH(r.add(e), "registry: command 'x' lacks a restart role");
+  e.restart = RestartRole::Stateless;
   r.add(e);
   CHECK_THROWS_WITH(r.add(e), "registry: duplicate command 'x'");
+  Entry style{EntryKind::FixStyle, "y",          "summary",
+              "fix ID G y",        "Example: y", [](Session&, const Args&) {}};
+  style.restart = RestartRole::Replayed;
+  CHECK_THROWS_WITH(r.add(style), "registry: fix style 'y' has a restart role");
 }
 
 TEST_CASE("the registry and the files in commands/ match one to one", "[registry]") {

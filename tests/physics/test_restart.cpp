@@ -337,21 +337,21 @@ TEST_CASE("restart: damage behind a valid checksum is an error, never a crash", 
 TEST_CASE("restart: every command has a restart role", "[restart]") {
   for (const Entry* e : commandRegistry().entries(EntryKind::Command)) {
     INFO(e->name);
-    CHECK_NOTHROW(restartRole(e->name));
+    CHECK(e->restart.has_value());
   }
 }
 
 TEST_CASE("restart: the journal keeps only the definitions still in force", "[restart]") {
   ConfigJournal j;
-  j.record({"fix", "1", "all", "nve/sph"});
-  j.record({"compute", "c", "all", "sph/rho/atom"});
-  j.record({"dump", "d", "all", "vtu", "10", "a_*.vtu"});
-  j.record({"dump_modify", "d", "every", "5"});
-  j.record({"create_atoms", "1", "box"});  // the scene holds its particles
-  j.record({"unfix", "1"});
-  j.record({"undump", "d"});
+  j.record({"fix", "1", "all", "nve/sph"}, RestartRole::Replayed);
+  j.record({"compute", "c", "all", "sph/rho/atom"}, RestartRole::Replayed);
+  j.record({"dump", "d", "all", "vtu", "10", "a_*.vtu"}, RestartRole::Replayed);
+  j.record({"dump_modify", "d", "every", "5"}, RestartRole::Replayed);
+  j.record({"create_atoms", "1", "box"}, RestartRole::InScene);  // the scene holds its particles
+  j.record({"unfix", "1"}, RestartRole::Replayed);
+  j.record({"undump", "d"}, RestartRole::Replayed);
   REQUIRE(j.entries().size() == 1);
   CHECK(j.entries()[0][0] == "compute");
-  j.record({"uncompute", "c"});
+  j.record({"uncompute", "c"}, RestartRole::Replayed);
   CHECK(j.entries().empty());
 }

@@ -11,12 +11,16 @@
 #include "shell/interpreter.h"
 
 TEST_CASE("an internal error in a command is one ERROR line naming the command", "[shell]") {
-  // A registry of one stand-in command under a real command's name (the interpreter looks up
-  // each command's restart role by name) whose run throws as a bug would.
+  // A registry of one stand-in command whose run throws as a bug would.
   sph::Registry registry;
-  registry.add({sph::EntryKind::Command, "print", "throws a logic error", "print WORD",
-                "Throws std::logic_error: a stand-in for a bug in a command.",
-                [](sph::Session&, const sph::Args&) { throw std::logic_error("a bug"); }});
+  sph::Entry bug{sph::EntryKind::Command,
+                 "print",
+                 "throws a logic error",
+                 "print WORD",
+                 "Throws std::logic_error: a stand-in for a bug in a command.",
+                 [](sph::Session&, const sph::Args&) { throw std::logic_error("a bug"); }};
+  bug.restart = sph::RestartRole::Stateless;
+  registry.add(bug);
   sph::Session session(registry);
   std::FILE* out = std::tmpfile();
   std::FILE* err = std::tmpfile();
