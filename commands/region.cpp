@@ -36,16 +36,9 @@ Entry regionEntry() {
           "define a geometric region",
           "region ID STYLE ARGS... [units box|lattice] [side in|out] | region ID delete",
           R"help(Defines the region ID (letters, digits and _), used by create_box, create_atoms,
-delete_atoms, set, group and fix wall/region/sph; `help region STYLE` explains a style.
-As in LAMMPS, an ID in use is an error: delete it first with `region ID delete`.
-
-Styles:
-  block XLO XHI YLO YHI ZLO ZHI
-  sphere X Y Z R
-  cylinder x|y|z C1 C2 R LO HI
-  prism XLO XHI YLO YHI ZLO ZHI XY XZ YZ
-  union N ID1 ID2 ...
-  intersect N ID1 ID2 ...
+delete_atoms, set, group and fix wall/region/sph. The styles follow this text, and
+`help region STYLE` gives a style's ARGS. As in LAMMPS, an ID in use is an error: delete it
+first with `region ID delete`.
 
 Keywords (after the style's arguments):
   units lattice   coordinates in lattice units: multiplied by the lattice's unit cell along

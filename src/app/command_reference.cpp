@@ -77,6 +77,15 @@ std::string commandReferenceMarkdown(const Registry& registry) {
     for (const auto* e : entries) {
       out += fmt::format("\n### {}\n\n{}\n\n```\n{}\n```\n\n```\n{}\n```\n", heading(*e),
                          e->summary, e->usage, e->help);
+      // A command that names styles lists them, as `help` does.
+      for (EntryKind styles : kKinds) {
+        if (e->kind != EntryKind::Command || styleCommand(styles) != e->name) continue;
+        out += fmt::format("\n{}:\n\n", sectionTitle(styles));
+        for (const auto* style : sorted(registry, styles)) {
+          out += fmt::format("- [{}](#{}): {}\n", style->name, markdownAnchor(heading(*style)),
+                             style->summary);
+        }
+      }
     }
   }
   return out;

@@ -11,6 +11,7 @@
 #include "domain/create_atoms.h"
 #include "domain/mass_auto.h"
 #include "domain/region_block.h"
+#include "domain/region_cone.h"
 #include "domain/region_cylinder.h"
 #include "domain/region_intersect.h"
 #include "domain/region_prism.h"
@@ -226,6 +227,61 @@ TEST_CASE("sphere and cylinder contains and contacts", "[scene]") {
   xcyl.bounds(lo, hi);
   CHECK(lo == Vec3(-kInf, 1.5, 2.5));
   CHECK(hi == Vec3(kInf, 2.5, 3.5));
+}
+
+TEST_CASE("cone contains and contacts", "[scene]") {
+  // Along z from radius 1 at z = 0 to radius 0.5 at z = 2.
+  ConeRegion cone({2, 0.0, 0.0, 1.0, 0.5, 0.0, 2.0, true});
+  CHECK(cone.radiusAt(1.0) == Approx(0.75));
+  CHECK(cone.contains(Vec3(0.75, 0, 1.0)));
+  CHECK_FALSE(cone.contains(Vec3(0.76, 0, 1.0)));
+  CHECK(cone.contains(Vec3(0, 0.5, 2.0)));
+  CHECK_FALSE(cone.contains(Vec3(0, 0, 2.01)));
+  // The slanted side r + t/4 = 1 has the inward normal -(1, 1/4)/|.| in (r, t).
+  const Vec3 side = Vec3(0, -1, -0.25).normalized();
+  auto c = cone.contacts(Vec3(0, 0.7, 1.0), 0.1);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].distance == Approx(0.05 / std::sqrt(1.0625)));
+  CHECK(c[0].normal.isApprox(side));
+  // Near the top cap and the side at once.
+  c = cone.contacts(Vec3(0.45, 0, 1.95), 0.1);
+  REQUIRE(c.size() == 2);
+  CHECK(c[1].distance == Approx(0.05));
+  CHECK(c[1].normal == Vec3(0, 0, -1));
+  // From outside: the side, and the rim of the bottom cap.
+  ConeRegion outside({2, 0.0, 0.0, 1.0, 0.5, 0.0, 2.0, false});
+  CHECK(outside.contains(Vec3(0.8, 0, 1.0)));
+  c = outside.contacts(Vec3(0.8, 0, 1.0), 0.1);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].distance == Approx(0.05 / std::sqrt(1.0625)));
+  CHECK(c[0].normal.isApprox(Vec3(1, 0, 0.25).normalized()));
+  c = outside.contacts(Vec3(1.03, 0, -0.04), 0.1);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].distance == Approx(0.05));
+  CHECK(c[0].normal.isApprox(Vec3(0.6, 0, -0.8)));
+  // A pointed cone along x, centred on (y, z) = (2, 3): its tip is not a surface.
+  ConeRegion tip({0, 2.0, 3.0, 0.0, 1.0, 0.0, 1.0, true});
+  c = tip.contacts(Vec3(0.05, 2.0, 3.0), 0.1);
+  CHECK(c.empty());
+  Vec3 lo, hi;
+  tip.bounds(lo, hi);
+  CHECK(lo == Vec3(0, 1, 2));
+  CHECK(hi == Vec3(1, 3, 4));
+}
+
+TEST_CASE("region cone: create_atoms fills its volume, in 3D and as a 2D trapezoid", "[scene]") {
+  // 3D: a cone of radii 8 and 4 lattice cells over 10 holds pi h (R^2 + R r + r^2)/3 cells.
+  const size_t n3 = particlesAfter(
+      "lattice sc 1.0 origin 0.5 0.5 0.5\nregion box block -10 10 -10 10 -1 11\ncreate_box 1 box\n"
+      "region c cone z 0 0 8 4 0 10\ncreate_atoms 1 region c\n");
+  const double volume = M_PI * 10 * (64 + 32 + 16) / 3.0;
+  CHECK(std::abs(static_cast<double>(n3) - volume) / volume < 0.03);
+  // 2D along y: the trapezoid from half-width 10 at y = 0 to 5 at y = 20 holds 300 cells.
+  const size_t n2 = particlesAfter(
+      "dimension 2\nlattice sq 1.0 origin 0.5 0.5 0\nregion box block -20 20 -1 21 -0.5 "
+      "0.5\ncreate_box 1 box\n"
+      "region c cone y 0 0 10 5 0 20\ncreate_atoms 1 region c\n");
+  CHECK(std::abs(static_cast<double>(n2) - 300.0) / 300.0 < 0.05);
 }
 
 TEST_CASE("prism contains and contacts", "[scene]") {

@@ -46,6 +46,16 @@ TEST_CASE("reference: every entry has a heading, its usage and help, and a conte
     CHECK(md.find("\n### " + heading + "\n\n" + e.summary + "\n\n```\n" + e.usage +
                   "\n```\n\n```\n" + e.help + "\n```\n") != std::string::npos);
     CHECK(md.find("[" + e.name + "](#" + sph::markdownAnchor(heading) + ")") != std::string::npos);
+    // A style is listed, with its summary, in the section of the command that names it.
+    if (e.kind != sph::EntryKind::Command) {
+      const std::string command = "\n### " + std::string(sph::styleCommand(e.kind)) + "\n";
+      const size_t section = md.find(command);
+      REQUIRE(section != std::string::npos);
+      const size_t item =
+          md.find("- [" + e.name + "](#" + sph::markdownAnchor(heading) + "): " + e.summary + "\n");
+      CHECK(item > section);
+      CHECK(item < md.find("\n### ", section + command.size()));
+    }
   }
   CHECK(sph::markdownAnchor("fix nve/sph") == "fix-nvesph");
   CHECK(sph::markdownAnchor("pair_style sph/taitwater/morris") == "pair_style-sphtaitwatermorris");
