@@ -23,5 +23,8 @@ int dumpEvery(const Args& args, size_t i);
 OutputField parseDumpField(const Session& session, const Args& args, size_t i, bool vectors);
 DumpVtuParams parseDumpVtu(const Session& session, const Args& args, size_t fileWord, bool series);
 DumpCustomParams parseDumpCustom(const Session& session, const Args& args, size_t fileWord);
+// What parseDumpField takes, for help texts: the particle fields (and 3-vectors where
+// `vectors`), xs ys zs, xu yu zu and c_ID, as lines indented by 10.
+std::string dumpFieldHelp(bool vectors);
 
 }  // namespace sph::commands

@@ -33,9 +33,10 @@ of GROUP, for thermo_style custom c_ID. An empty group gives 0.
 
 Arguments:
   MODE    sum, min, max or ave
-  INPUT   one per-particle value: x y z vx vy vz fx fy fz rho p e mass (also id type drho
-          soundSpeed c), or c_ID of a per-particle compute. One input only: LAMMPS's
-          several inputs make a vector, which thermo cannot print.
+  INPUT   one per-particle value, one of
+)help" + dumpFieldHelp(false) +
+              R"help(.
+          One input only: LAMMPS's several inputs make a vector, which thermo cannot print.
 
 Examples:
   compute rmax all reduce max rho

@@ -33,6 +33,12 @@ int dumpEvery(const Args& args, size_t i) {
   return static_cast<int>(every);
 }
 
+std::string dumpFieldHelp(bool vectors) {
+  return particleFieldHelp(vectors, 10) +
+         ",\n          xs ys zs (positions as fractions of the box), xu yu zu (unwrapped "
+         "positions,\n          x + ix L), or c_ID of a per-particle compute";
+}
+
 OutputField parseDumpField(const Session& session, const Args& args, size_t i, bool vectors) {
   const std::string& name = args[i];
   if (name.rfind("c_", 0) == 0) {

@@ -60,11 +60,9 @@ Arguments:
   FILE    with a * in its name: one file per snapshot, the * replaced by the step;
           without: every snapshot appended to FILE (emptied by the first one). Missing
           folders are created.
-  FIELDS  at least one column: id type x y z vx vy vz fx fy fz rho p e mass, also drho,
-          soundSpeed or c (sound speed), density and q (LIGGGHTS's names for rho and p),
-          xs ys zs (positions as fractions of the box), ix iy iz (image counts: how often
-          a particle has wrapped through each periodic face, + for the upper one), xu yu zu
-          (unwrapped positions, x + ix L), and c_ID of a per-particle compute.
+  FIELDS  at least one column, each one of
+)help" + dumpFieldHelp(false) +
+              R"help(.
 
 Examples:
   dump text all custom 1000 out/dump.*.txt id type x y vx vy rho p

@@ -62,11 +62,11 @@ Arguments:
           BASE is FILE without the * and the extension, a trailing _, - or . trimmed:
           out/col_*.vtu -> out/col.pvd and out/col.vtu.series; a-*.vtu -> a.pvd;
           snap.*.vtu -> snap.pvd. Missing folders are created.
-  FIELDS  point-data arrays beyond the default id type mass velocity rho p:
-          id type mass x y z position vx vy vz velocity fx fy fz force rho p e drho
-          soundSpeed c (the same as soundSpeed), or c_ID of a per-particle compute
-          (compute ID G sph/integrity/atom, ...). position, velocity and force are
-          3-component arrays; ids and types are Int64, the rest Float64.
+  FIELDS  point-data arrays beyond the default id type mass velocity rho p, each one of
+)help" + dumpFieldHelp(true) +
+              R"help(.
+          position, velocity and force are 3-component arrays; ids, types and image
+          counts are Int64, the rest Float64.
 
 Examples:
   dump movie all vtu 100 out/fluid_*.vtu

@@ -12,13 +12,14 @@ using P = Particles;
 
 // A scalar field stored in the member array `Member`.
 template <auto Member>
-ParticleFieldInfo scalarField(std::string_view name, bool canonical) {
+ParticleFieldInfo scalarField(std::string_view name, bool canonical, std::string_view note = {}) {
   return {name,
           1,
           false,
           canonical,
           [](const P& p, size_t i, int) { return (p.*Member)[i]; },
-          [](P& p, size_t i, int, double v) { (p.*Member)[i] = v; }};
+          [](P& p, size_t i, int, double v) { (p.*Member)[i] = v; },
+          note};
 }
 
 // Component C of the vector member array `Member`.
@@ -51,7 +52,9 @@ ParticleFieldInfo imageField(std::string_view name) {
           true,
           false,
           [](const P& p, size_t i, int) { return static_cast<double>(p.image[C][i]); },
-          [](P& p, size_t i, int, double v) { p.image[C][i] = static_cast<std::int32_t>(v); }};
+          [](P& p, size_t i, int, double v) { p.image[C][i] = static_cast<std::int32_t>(v); },
+          "image counts: how often a particle has wrapped through each periodic face, + for "
+          "the upper one"};
 }
 
 const std::vector<ParticleFieldInfo> kFields = {
@@ -77,10 +80,11 @@ const std::vector<ParticleFieldInfo> kFields = {
     scalarField<&P::p>("p", true),
     scalarField<&P::e>("e", true),
     scalarField<&P::drho>("drho", true),
-    scalarField<&P::soundSpeed>("soundSpeed", true),
-    scalarField<&P::soundSpeed>("c", false),
-    scalarField<&P::rho>("density", false),  // LIGGGHTS's name for rho
-    scalarField<&P::p>("q", false),          // LIGGGHTS's atom_style sph keeps the pressure in q
+    scalarField<&P::soundSpeed>("soundSpeed", true, "sound speed"),
+    scalarField<&P::soundSpeed>("c", false, "the same as soundSpeed"),
+    scalarField<&P::rho>("density", false, "LIGGGHTS's name for rho"),
+    // LIGGGHTS's atom_style sph keeps the pressure in q.
+    scalarField<&P::p>("q", false, "LIGGGHTS's name for p"),
     imageField<0>("ix"),
     imageField<1>("iy"),
     imageField<2>("iz"),
@@ -104,6 +108,42 @@ std::string scalarParticleFieldNames() {
     if (f.components == 1) out += (out.empty() ? "" : " ") + std::string(f.name);
   }
   return out;
+}
+
+std::string particleFieldHelp(bool vectors, size_t indent, size_t width) {
+  std::vector<std::string> words;
+  const auto listed = [vectors](const ParticleFieldInfo& f) {
+    return f.components == 1 || vectors;
+  };
+  for (size_t k = 0; k < kFields.size(); ++k) {
+    const auto& f = kFields[k];
+    if (!listed(f)) continue;
+    words.emplace_back(f.name);
+    size_t next = k + 1;
+    while (next < kFields.size() && !listed(kFields[next])) ++next;
+    const bool lastOfRun = next == kFields.size() || kFields[next].note != f.note;
+    if (!f.note.empty() && lastOfRun) {
+      // The note's words, the first with "(" and the last with "),".
+      std::string note = "(" + std::string(f.note) + "),";
+      size_t start = 0;
+      while (start < note.size()) {
+        const size_t space = note.find(' ', start);
+        const size_t end = space == std::string::npos ? note.size() : space;
+        words.push_back(note.substr(start, end - start));
+        start = end + 1;
+      }
+    }
+  }
+  if (!words.empty() && words.back().back() == ',') words.back().pop_back();
+  std::string out, line(indent, ' ');
+  for (const auto& w : words) {
+    if (line.size() > indent && line.size() + 1 + w.size() > width) {
+      out += line + "\n";
+      line = std::string(indent, ' ');
+    }
+    line += (line.size() > indent ? " " : "") + w;
+  }
+  return out + line;
 }
 
 OutputField particleOutputField(const ParticleFieldInfo& field) {

@@ -22,6 +22,9 @@ struct ParticleFieldInfo {
   double (*get)(const Particles& particles, size_t i, int c) = nullptr;
   // Sets component c of particle i (for readers such as restart).
   void (*set)(Particles& particles, size_t i, int c, double value) = nullptr;
+  // A note for help texts where the name alone does not say it ("LIGGGHTS's name for rho");
+  // consecutive fields with the same note share it.
+  std::string_view note = {};
 };
 
 // Every field, in a fixed order: id type mass x y z position vx vy vz velocity fx fy fz force
@@ -31,6 +34,11 @@ const std::vector<ParticleFieldInfo>& particleFields();
 const ParticleFieldInfo* findParticleField(std::string_view name);
 // The names of the one-component fields, space separated (for help and error texts).
 std::string scalarParticleFieldNames();
+
+// The fields as help texts list them: the one-component fields (and the 3-vectors where
+// `vectors`) in order, each run of fields with a note followed by it in parentheses, wrapped
+// to lines of at most `width` characters that start with `indent` spaces (the first too).
+std::string particleFieldHelp(bool vectors, size_t indent, size_t width = 90);
 
 // What a dump writes for one name: a particle field, or the per-particle values of compute
 // `computeId` (the user wrote c_ID).

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "app/registry.h"
 #include "output/particle_fields.h"
 #include "output_fixture.h"
 
@@ -96,4 +97,40 @@ TEST_CASE("outputValues interleaves components of the owned particles only", "[o
   CHECK(outputValues(s, particleOutputField(*findParticleField("vy"))) ==
         std::vector<double>{5, 11});
   CHECK_THROWS_WITH(outputValues(s, computeOutputField("x")), "c_x: compute 'x' no longer exists");
+}
+
+TEST_CASE("help texts list every particle field, from the one list", "[output][registry]") {
+  const std::string scalars = particleFieldHelp(false, 4, 60);
+  const std::string all = particleFieldHelp(true, 4, 60);
+  for (const auto& f : particleFields()) {
+    INFO(f.name);
+    const bool inScalars = scalars.find(" " + std::string(f.name) + " ") != std::string::npos ||
+                           scalars.find(" " + std::string(f.name) + "\n") != std::string::npos;
+    CHECK(inScalars == (f.components == 1));
+    CHECK(all.find(" " + std::string(f.name)) != std::string::npos);
+  }
+  size_t start = 0;
+  while (start < all.size()) {
+    const size_t end = std::min(all.find('\n', start), all.size());
+    CHECK(end - start <= 60);
+    CHECK(all.compare(start, 4, "    ") == 0);
+    CHECK(all[start + 4] != ' ');
+    start = end + 1;
+  }
+  CHECK(
+      particleFieldHelp(false, 0, 1000)
+          .rfind(
+              "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed (sound speed), c (the "
+              "same as soundSpeed), density (LIGGGHTS's name for rho), q (LIGGGHTS's name for p), "
+              "ix iy iz (image counts: ",
+              0) == 0);
+  // The three commands that take a field show the generated list.
+  for (const auto& [kind, name] :
+       {std::pair{EntryKind::DumpStyle, "custom"}, std::pair{EntryKind::DumpStyle, "vtu"},
+        std::pair{EntryKind::ComputeStyle, "reduce"}}) {
+    INFO(name);
+    const Entry* e = commandRegistry().find(kind, name);
+    REQUIRE(e);
+    CHECK(e->help.find(particleFieldHelp(std::string(name) == "vtu", 10)) != std::string::npos);
+  }
 }
