@@ -33,7 +33,8 @@ void run(Session& session, const Args& args) {
   const bool current =
       !comm.any(!(record.stateDigest != 0 && record.stateDigest == runStateDigest(s)));
   const double minWidth = s.pair ? listCutoff(s) : 0.0;
-  const BalanceOutcome outcome = balanceShift(s, params, minWidth, comm);
+  const BalanceOutcome outcome =
+      balanceShift(s.particles, s.decomposition, s.box, s.dimension, params, minWidth, comm);
   if (outcome.moved) {
     record.positions = VectorField(s.dimension);
     record.stateDigest = current ? runStateDigest(s) : 0;

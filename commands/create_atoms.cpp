@@ -7,9 +7,9 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
-#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {

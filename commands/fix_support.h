@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "app/session.h"
-#include "fixes/fix.h"
 #include "shell/args.h"
+#include "state/fix.h"
 
 namespace sph::commands {
 

@@ -7,7 +7,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {

@@ -4,8 +4,8 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "core/error.h"
-#include "io/output_file.h"
-#include "parallel/run_agreement.h"
+#include "core/output_file.h"
+#include "core/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {

@@ -3,8 +3,8 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "core/communicator.h"
 #include "core/error.h"
-#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <limits>
 
+#include "app/restart_file.h"
 #include "app/session.h"
 #include "commands/commands.h"
 #include "shell/args.h"
+#include "shell/interpreter.h"
 
 namespace sph::commands {
 
@@ -62,7 +64,14 @@ void run(Session& session, const Args& args) {
       if (args[i] != "NULL") params.commands.push_back(args[i]);
     }
   }
-  runSteps(session, params);
+  const RunEnvironment env{
+      session.system(),
+      session.log(),
+      session.expressionHost(),
+      session.variables(),
+      [&session](const std::string& line) { session.interpreter().executeLine(line); },
+      [&session](const std::string& path) { writeRestartFile(session, path); }};
+  runSteps(env, params);
 }
 }  // namespace
 

@@ -7,9 +7,9 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
-#include "domain/mass_auto.h"
-#include "parallel/run_agreement.h"
+#include "core/run_agreement.h"
 #include "shell/args.h"
+#include "sph/mass_auto.h"
 
 namespace sph::commands {
 

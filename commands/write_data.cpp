@@ -5,9 +5,9 @@
 #include "app/version.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "core/run_agreement.h"
 #include "io/data_file.h"
 #include "parallel/domain_exchange.h"
-#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {

@@ -3,9 +3,9 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "core/run_agreement.h"
 #include "output/dump_custom.h"
 #include "output/dump_vtu.h"
-#include "parallel/run_agreement.h"
 #include "shell/args.h"
 
 namespace sph::commands {

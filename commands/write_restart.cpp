@@ -5,9 +5,9 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "output/vtu_writer.h"
-#include "parallel/communicator.h"
 #include "shell/args.h"
 
 namespace sph::commands {

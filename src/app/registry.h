@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "state/restart_role.h"
+
 namespace sph {
 
 class Session;
@@ -16,16 +18,6 @@ enum class EntryKind { Command, PairStyle, FixStyle, RegionStyle, DumpStyle, Com
 std::string_view entryKindName(EntryKind kind);
 // The command that names styles of this kind: "pair_style", "fix", "region", "dump", "compute".
 std::string_view styleCommand(EntryKind kind);
-
-// What a command leaves in the state, as restart files see it.
-enum class RestartRole {
-  Replayed,  // configures styles, fixes, outputs, settings: recorded and replayed on read
-  Scene,     // creates the box and particles (create_box, read_data): the file's scene
-             // (box, types, masses, groups, particles) is loaded where it stood
-  InScene,   // changes only what the scene snapshot holds (particles, groups, masses)
-  Stateless  // leaves nothing a restart needs (output, flow control, run, variables*)
-};
-// * variables, step, time and the time step are written to restart files directly.
 
 // One command or style: everything dispatch, help, `sph -h` and completion need. The handler
 // parses and validates all its words into a typed parameter struct before it changes state.

@@ -13,10 +13,10 @@
 #include "app/version.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
+#include "core/output_file.h"
+#include "core/path_policy.h"
+#include "core/run_agreement.h"
 #include "io/binary_stream.h"
-#include "io/output_file.h"
-#include "io/path_policy.h"
-#include "parallel/run_agreement.h"
 #include "run/run_state_digest.h"
 #include "shell/args.h"
 

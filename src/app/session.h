@@ -5,10 +5,10 @@
 #include <string_view>
 
 #include "app/registry.h"
-#include "app/system.h"
 #include "core/expression.h"
 #include "core/log.h"
 #include "core/variables.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "app/session.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/parse_number.h"
-#include "output/compute.h"
 #include "output/thermo.h"
-#include "parallel/communicator.h"
+#include "state/compute.h"
 
 namespace sph {
 

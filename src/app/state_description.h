@@ -1,8 +1,8 @@
 #pragma once
 #include <string>
 
-#include "app/system.h"
 #include "core/variables.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <utility>
 
+#include "core/communicator.h"
 #include "core/error.h"
-#include "io/output_file.h"
-#include "parallel/communicator.h"
+#include "core/output_file.h"
 
 namespace sph {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 
 namespace sph {
 

@@ -1,8 +1,8 @@
 #pragma once
 #include <string>
 
-#include "fixes/fix.h"
 #include "parallel/balance_params.h"
+#include "state/fix.h"
 
 namespace sph {
 

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "app/system.h"
-#include "parallel/communicator.h"
-#include "run/run_context.h"
+#include "core/communicator.h"
+#include "state/run_context.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -2,8 +2,8 @@
 #include <array>
 #include <optional>
 
-#include "fixes/fix.h"
 #include "particles/particles.h"
+#include "state/fix.h"
 
 namespace sph {
 

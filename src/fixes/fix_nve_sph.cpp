@@ -1,6 +1,6 @@
 #include "fixes/fix_nve_sph.h"
 
-#include "run/run_context.h"
+#include "state/run_context.h"
 
 namespace sph {
 

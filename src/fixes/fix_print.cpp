@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/output_file.h"
+#include "core/run_agreement.h"
 #include "io/binary_stream.h"
-#include "io/output_file.h"
-#include "parallel/run_agreement.h"
-#include "run/run_context.h"
+#include "state/run_context.h"
 
 namespace sph {
 

@@ -3,7 +3,7 @@
 #include <functional>
 #include <string>
 
-#include "fixes/fix.h"
+#include "state/fix.h"
 
 namespace sph {
 

@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "run/run_context.h"
+#include "parallel/domain_exchange.h"
 #include "sph/force_loop.h"
+#include "state/run_context.h"
 
 namespace sph {
 
@@ -44,7 +45,7 @@ void FixSphDensityKernelSum::updateDensity(RunContext& context) {
   } else {
     shepardDensity(P, context.neighbors, context.pair(), context.dimension(), groupBit());
   }
-  P.refreshGhosts();
+  refreshGhosts(P);
 }
 
 std::string FixSphDensityDiffusion::describe() const {

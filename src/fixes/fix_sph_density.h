@@ -1,6 +1,6 @@
 #pragma once
-#include "fixes/fix.h"
 #include "sph/force_loop.h"
+#include "state/fix.h"
 
 namespace sph {
 

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
-#include "run/run_context.h"
+#include "state/run_context.h"
 
 namespace sph {
 

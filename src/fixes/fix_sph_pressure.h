@@ -1,6 +1,6 @@
 #pragma once
-#include "fixes/fix.h"
 #include "sph/equation_of_state.h"
+#include "state/fix.h"
 
 namespace sph {
 

@@ -6,9 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "run/run_context.h"
+#include "parallel/domain_exchange.h"
 #include "sph/kernels.h"
 #include "sph/physics_config.h"
+#include "state/run_context.h"
 
 namespace sph {
 
@@ -74,7 +75,7 @@ void FixSphShift::endOfStep(RunContext& context) {
   Particles& P = context.system.particles;
   const size_t n = P.owned();
   // finalIntegrate changed the owned velocities (and densities): the ghosts follow.
-  P.refreshGhosts();
+  refreshGhosts(P);
   double speed2 = 0.0;
   for (size_t a = 0; a < n; ++a) {
     if (P.groupMask[a] & groupBit()) speed2 = std::max(speed2, P.v[a].squaredNorm());
@@ -96,7 +97,7 @@ void FixSphShift::endOfStep(RunContext& context) {
   }
   // A particle shifted across a periodic boundary is wrapped at the next list build, as one
   // moved there by the integrator is; the ghosts take the new positions now.
-  P.refreshGhosts();
+  refreshGhosts(P);
 }
 
 }  // namespace sph

@@ -1,5 +1,5 @@
 #pragma once
-#include "fixes/fix.h"
+#include "state/fix.h"
 
 namespace sph {
 

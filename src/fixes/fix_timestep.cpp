@@ -6,12 +6,12 @@
 #include <cmath>
 #include <limits>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "fixes/timestep_limit.h"
 #include "io/binary_stream.h"
-#include "parallel/communicator.h"
-#include "run/run_context.h"
+#include "state/run_context.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <optional>
 
-#include "fixes/fix.h"
+#include "state/fix.h"
 
 namespace sph {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "run/run_context.h"
+#include "state/run_context.h"
 
 namespace sph {
 

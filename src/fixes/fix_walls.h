@@ -2,7 +2,7 @@
 #include <optional>
 
 #include "domain/region.h"
-#include "fixes/fix.h"
+#include "state/fix.h"
 
 namespace sph {
 

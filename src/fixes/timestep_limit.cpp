@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 
 namespace sph {
 

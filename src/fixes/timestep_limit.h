@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "app/system.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -15,9 +15,9 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/memory_budget.h"
+#include "core/output_file.h"
 #include "core/parse_number.h"
-#include "io/output_file.h"
-#include "io/path_policy.h"
+#include "core/path_policy.h"
 
 namespace sph {
 

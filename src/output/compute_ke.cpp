@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
-#include "parallel/communicator.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "output/compute.h"
+#include "state/compute.h"
 
 namespace sph {
 

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "app/system.h"
 #include "core/error.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -2,8 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "output/compute.h"
 #include "particles/particles.h"
+#include "state/compute.h"
 
 namespace sph {
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <limits>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
-#include "parallel/communicator.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -2,8 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "output/compute.h"
 #include "output/particle_fields.h"
+#include "state/compute.h"
 
 namespace sph {
 

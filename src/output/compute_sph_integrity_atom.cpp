@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "app/system.h"
 #include "core/error.h"
 #include "output/neighbor_sum.h"
+#include "state/system.h"
 
 namespace sph {
 

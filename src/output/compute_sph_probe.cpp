@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
-#include "parallel/communicator.h"
 #include "sph/kernels.h"
+#include "state/system.h"
 
 namespace sph {
 

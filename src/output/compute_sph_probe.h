@@ -2,9 +2,9 @@
 #include <string>
 #include <vector>
 
-#include "output/compute.h"
 #include "output/particle_fields.h"
 #include "particles/particles.h"
+#include "state/compute.h"
 
 namespace sph {
 

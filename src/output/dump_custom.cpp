@@ -7,12 +7,12 @@
 #include <cstring>
 #include <fstream>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "io/binary_stream.h"
-#include "io/output_file.h"
 #include "output/vtu_writer.h"
-#include "parallel/communicator.h"
+#include "state/system.h"
 
 namespace sph {
 

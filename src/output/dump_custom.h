@@ -2,8 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "output/dump.h"
 #include "output/particle_fields.h"
+#include "state/dump.h"
 
 namespace sph {
 

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "io/binary_stream.h"
-#include "parallel/communicator.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "output/dump.h"
 #include "output/particle_fields.h"
 #include "output/vtu_writer.h"
+#include "state/dump.h"
 
 namespace sph {
 

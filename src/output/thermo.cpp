@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <limits>
 
-#include "app/system.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/expression.h"
 #include "core/variables.h"
-#include "parallel/communicator.h"
+#include "state/system.h"
 
 namespace sph {
 

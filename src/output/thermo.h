@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "output/thermo_settings.h"
+#include "state/thermo_settings.h"
 
 namespace sph {
 

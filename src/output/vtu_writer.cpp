@@ -19,8 +19,8 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "io/output_file.h"
-#include "io/parent_folders.h"
+#include "core/output_file.h"
+#include "core/parent_folders.h"
 
 namespace sph {
 

@@ -15,8 +15,16 @@ double imbalance(const Particles& P, const Communicator& comm) {
 }
 
 namespace {
+// What balancing reads and moves.
+struct BalancedScene {
+  Particles& particles;
+  Decomposition& decomposition;
+  const Box& box;
+  int dimension;
+};
+
 // The global number of owned particles whose coordinate d lies below `fraction` of the box.
-double countBelow(const System& s, int d, double fraction, const Communicator& comm) {
+double countBelow(const BalancedScene& s, int d, double fraction, const Communicator& comm) {
   const Particles& P = s.particles;
   const double limit = s.box.lo[d] + fraction * s.box.length()[d];
   const std::vector<double>& x = P.x.component(d);
@@ -27,7 +35,7 @@ double countBelow(const System& s, int d, double fraction, const Communicator& c
 
 // Cuts along d that give each slab an equal share of the particles, then widened where a
 // slab is narrower than `minWidth` (a fraction of the box here).
-std::vector<double> shiftedCuts(const System& s, int d, const BalanceParams& params,
+std::vector<double> shiftedCuts(const BalancedScene& s, int d, const BalanceParams& params,
                                 double minWidth, const Communicator& comm) {
   const int slabs = s.decomposition.grid()[d];
   std::vector<double> cuts = s.decomposition.cuts(d);
@@ -58,8 +66,10 @@ std::vector<double> shiftedCuts(const System& s, int d, const BalanceParams& par
 }
 }  // namespace
 
-BalanceOutcome balanceShift(System& s, const BalanceParams& params, double minWidth,
+BalanceOutcome balanceShift(Particles& particles, Decomposition& decomposition, const Box& box,
+                            int dimension, const BalanceParams& params, double minWidth,
                             const Communicator& comm) {
+  const BalancedScene s{particles, decomposition, box, dimension};
   BalanceOutcome outcome;
   outcome.before = outcome.after = imbalance(s.particles, comm);
   if (!comm.parallel() || outcome.before <= params.threshold) return outcome;

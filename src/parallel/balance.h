@@ -1,9 +1,11 @@
 #pragma once
 #include <array>
 
-#include "app/system.h"
+#include "core/communicator.h"
+#include "domain/box.h"
 #include "parallel/balance_params.h"
-#include "parallel/communicator.h"
+#include "parallel/decomposition.h"
+#include "particles/particles.h"
 
 namespace sph {
 
@@ -20,7 +22,8 @@ struct BalanceOutcome {
 // bisection on the global particle count below it, keeping every subdomain at least
 // `minWidth` wide (the neighbour cutoff), then hands the particles to their new owners
 // (collective). Nothing changes at or below the threshold, or on one rank.
-BalanceOutcome balanceShift(System& system, const BalanceParams& params, double minWidth,
+BalanceOutcome balanceShift(Particles& particles, Decomposition& decomposition, const Box& box,
+                            int dimension, const BalanceParams& params, double minWidth,
                             const Communicator& comm);
 
 }  // namespace sph

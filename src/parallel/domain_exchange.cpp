@@ -215,4 +215,12 @@ void refreshHalo(Particles& P, const Communicator& comm) {
   }
 }
 
+void refreshGhosts(Particles& particles) {
+  if (particles.halo.empty()) {
+    particles.refreshPeriodicGhosts();
+  } else {
+    refreshHalo(particles, world());
+  }
+}
+
 }  // namespace sph

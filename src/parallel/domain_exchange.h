@@ -1,6 +1,6 @@
 #pragma once
+#include "core/communicator.h"
 #include "domain/box.h"
-#include "parallel/communicator.h"
 #include "parallel/decomposition.h"
 #include "particles/particles.h"
 
@@ -42,5 +42,9 @@ void createHaloGhosts(Particles& particles, const Decomposition& decomposition, 
 // halo): position (shifted), velocity, mass, density, energy, pressure, sound speed, type and
 // groups.
 void refreshHalo(Particles& particles, const Communicator& comm);
+
+// Copies the state of each ghost's source into it (positions shifted): the halo exchange in a
+// decomposed run (collective: every rank must call it), the periodic images otherwise.
+void refreshGhosts(Particles& particles);
 
 }  // namespace sph

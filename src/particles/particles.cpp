@@ -4,8 +4,6 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "parallel/domain_exchange.h"
-
 namespace sph {
 
 namespace {
@@ -119,11 +117,7 @@ void Particles::addGhost(std::uint32_t source, const Vec3& shift) {
   x[g] += shift;
 }
 
-void Particles::refreshGhosts() {
-  if (!halo.empty()) {
-    refreshHalo(*this, world());
-    return;
-  }
+void Particles::refreshPeriodicGhosts() {
   for (size_t k = 0; k < ghostSource.size(); ++k) {
     const size_t g = owned_ + k, s = ghostSource[k];
     x[g] = x[s] + ghostShift[k];

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "parallel/halo_plan.h"
+#include "particles/halo_plan.h"
 #include "particles/vector_field.h"
 
 namespace sph {
@@ -64,9 +64,9 @@ class Particles {
   void addGhost(std::uint32_t source, const Vec3& shift);
   // Appends n ghosts, every field zero, for the halo exchange to fill.
   void addGhosts(size_t n);
-  // Copies the state of each ghost's source into it (positions shifted); in a decomposed
-  // run that is the halo exchange, and every rank must call it.
-  void refreshGhosts();
+  // Copies the state of each periodic image's source into it (positions shifted). A
+  // decomposed run's halo is refreshed by refreshGhosts (parallel/domain_exchange.h) instead.
+  void refreshPeriodicGhosts();
   // Bytes the store holds per particle in `dimension` (every field, no ghost bookkeeping): what
   // commands that create particles estimate their memory from.
   static size_t bytesPerParticle(int dimension);

@@ -89,7 +89,7 @@ bool NeighborManager::start(System& system) {
     }
   }
   P.x.setPrefix(now);
-  P.refreshGhosts();
+  refreshGhosts(P);
   return true;
 }
 
@@ -108,7 +108,8 @@ void NeighborManager::rebuild(System& system) {
     // fix balance moves the cuts (and the particles) where due; not while the last run's
     // structures are rebuilt, which must come out as they were.
     if (balance_ && !replaying_ && system.step >= nextBalance_) {
-      balanceShift(system, balance_->params, cutoff, comm);
+      balanceShift(system.particles, system.decomposition, system.box, system.dimension,
+                   balance_->params, cutoff, comm);
       nextBalance_ = system.step + balance_->every;
     }
     checkSubdomains(system, cutoff);
@@ -172,7 +173,7 @@ bool NeighborManager::update(System& system, bool force,
   // Only the fixes that read neighbours (updateDensity) look at the ghosts before the run
   // refreshes them after the equation of state; without them, this refresh (one exchange
   // round on several ranks) would be overwritten unread.
-  if (ghostsForFixes_) system.particles.refreshGhosts();
+  if (ghostsForFixes_) refreshGhosts(system.particles);
   return false;
 }
 

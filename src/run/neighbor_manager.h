@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
-#include "app/system.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "parallel/balance_params.h"
+#include "state/system.h"
 
 namespace sph {
 

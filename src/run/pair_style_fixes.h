@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "fixes/fix.h"
 #include "sph/pair_sph_params.h"
+#include "state/fix.h"
 
 namespace sph {
 

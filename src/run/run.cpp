@@ -6,24 +6,21 @@
 #include <chrono>
 #include <cmath>
 
-#include "app/restart_file.h"
-#include "app/session.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "core/run_agreement.h"
 #include "output/thermo.h"
 #include "output/vtu_writer.h"
 #include "parallel/balance.h"
-#include "parallel/communicator.h"
 #include "parallel/domain_exchange.h"
-#include "parallel/run_agreement.h"
 #include "run/neighbor_manager.h"
 #include "run/pair_style_fixes.h"
 #include "run/run_checks.h"
-#include "run/run_context.h"
 #include "run/step_rollback.h"
 #include "run/thread_budget.h"
-#include "shell/interpreter.h"
 #include "sph/force_loop.h"
+#include "state/run_context.h"
 
 namespace sph {
 
@@ -77,7 +74,7 @@ std::string exchangeSummary(const Particles& particles, double steps, double sec
 // One uninterrupted stretch of steps: set-up, the Verlet loop, output.
 class Runner {
  public:
-  Runner(Session& session) : session_(session), system_(session.system()) {}
+  explicit Runner(const RunEnvironment& env) : env_(env), system_(env.system) {}
 
   void run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals& totals);
 
@@ -98,7 +95,7 @@ class Runner {
   void writeRestartIfDue();
   void showProgress(std::int64_t done, std::int64_t total);
 
-  Session& session_;
+  const RunEnvironment& env_;
   System& system_;
   NeighborManager neighbors_;
   PhysicsConfig config_;
@@ -131,7 +128,7 @@ void Runner::setup() {
                        config_.neighborList || config_.neighborsBeforeForces);
   neighbors_.setBalance(config_.balance);
   continuation_ = neighbors_.start(system_);
-  virialForThermo_ = thermoUsesPress(system_.thermo, session_.variables());
+  virialForThermo_ = thermoUsesPress(system_.thermo, env_.variables);
 }
 
 bool Runner::thermoDue(std::int64_t step, bool last) const {
@@ -145,7 +142,7 @@ void Runner::computeForces(RunContext& context, bool virial) {
   const Communicator& comm = world();
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->updateDensity(context); });
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->preForce(context); });
-  P.refreshGhosts();
+  refreshGhosts(P);
   pairForces(P, virial);
   for (Fix* fix : fixes_) agreeOnFailure(comm, [&] { fix->postForce(context); });
 }
@@ -226,7 +223,7 @@ void Runner::writeRestartIfDue() {
   const std::string path = alternate ? r.files[r.next] : vtuStepFile(r.files[0], system_.step);
   if (alternate) r.next = 1 - r.next;  // what the file records: the other one is next
   try {
-    writeRestartFile(session_, path);
+    env_.writeRestart(path);
   } catch (const RunError& e) {
     if (alternate) r.next = 1 - r.next;
     throw RunError(fmt::format("restart: at step {}: {}", system_.step, e.what()));
@@ -238,14 +235,14 @@ void Runner::output(bool force, bool runStart) {
   stats_.cpuSeconds = seconds;
   stats_.neighborPairs = world().sum(neighbors_.candidatePairs());
   if (thermoDue(system_.step, force) && lastThermoStep_ != system_.step) {
-    session_.log().message(thermoLine(system_, system_.thermo, stats_, session_.expressionHost()));
+    env_.log.message(thermoLine(system_, system_.thermo, stats_, env_.expressions));
     lastThermoStep_ = system_.step;
   }
   writeDumps(runStart);
 }
 
 void Runner::showProgress(std::int64_t done, std::int64_t total) {
-  Log& log = session_.log();
+  Log& log = env_.log;
   if (!log.progressShown()) return;
   const auto now = Clock::now();
   if (now - lastProgress_ < std::chrono::milliseconds(250) && done < total) return;
@@ -270,8 +267,7 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     ~EndRun() { budget.endRun(); }
   } endRun{threads};
   setup();
-  RunContext context{system_, session_.log(), neighbors_.list(),
-                     config_, deltaP_,        &neighbors_.ranges()};
+  RunContext context{system_, env_.log, neighbors_.list(), config_, deltaP_, &neighbors_.ranges()};
   // The KDK step's forces come from the predicted state (fix nve/sph): recomputed from the
   // corrected state at the end of the last step they would differ, so a run that continues
   // the last one keeps that run's forces, and `run N` twice gives the bits of `run 2N`.
@@ -286,8 +282,8 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
     pairForces(copy, true);
   }
   for (Fix* fix : fixes_) fix->setup(context);
-  Log& log = session_.log();
-  ExpressionHost& host = session_.expressionHost();
+  Log& log = env_.log;
+  ExpressionHost& host = env_.expressions;
   if (firstChunk) {
     const Communicator& comm = world();
     const Decomposition& D = system_.decomposition;
@@ -388,21 +384,21 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
 }
 }  // namespace
 
-void runSteps(Session& session, const RunParams& params) {
+void runSteps(const RunEnvironment& env, const RunParams& params) {
   RunTotals totals;
-  totals.startStep = session.system().step;
-  totals.startTime = session.system().time;
+  totals.startStep = env.system.step;
+  totals.startTime = env.system.time;
   if (params.every <= 0) {
-    Runner(session).run(params.steps, true, true, totals);
+    Runner(env).run(params.steps, true, true, totals);
     return;
   }
   // run N every M "CMD": chunks of M steps with the commands in between, each chunk set up
   // anew so the commands may change the scene.
   for (std::int64_t done = 0; done < params.steps;) {
     const std::int64_t chunk = std::min(params.every, params.steps - done);
-    Runner(session).run(chunk, done == 0, done + chunk == params.steps, totals);
+    Runner(env).run(chunk, done == 0, done + chunk == params.steps, totals);
     done += chunk;
-    for (const auto& command : params.commands) session.interpreter().executeLine(command);
+    for (const auto& command : params.commands) env.executeLine(command);
   }
 }
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/thread_share.h"
-#include "parallel/communicator.h"
 
 namespace sph {
 

@@ -1,8 +1,8 @@
 #pragma once
 #include <functional>
 
-#include "app/system.h"
 #include "sph/physics_config.h"
+#include "state/system.h"
 
 namespace sph {
 

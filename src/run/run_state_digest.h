@@ -1,7 +1,7 @@
 #pragma once
 #include <cstdint>
 
-#include "app/system.h"
+#include "state/system.h"
 
 namespace sph {
 

@@ -6,16 +6,16 @@
 #include <cstring>
 #include <iostream>
 
-#include "app/config_journal.h"
 #include "app/session.h"
+#include "core/communicator.h"
 #include "core/error.h"
 #include "core/interrupt.h"
-#include "io/path_policy.h"
-#include "parallel/communicator.h"
-#include "parallel/run_agreement.h"
+#include "core/path_policy.h"
+#include "core/run_agreement.h"
 #include "shell/args.h"
 #include "shell/text_check.h"
 #include "shell/words.h"
+#include "state/config_journal.h"
 
 namespace sph {
 

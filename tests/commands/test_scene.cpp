@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "domain/create_atoms.h"
-#include "domain/mass_auto.h"
 #include "domain/region_block.h"
 #include "domain/region_cone.h"
 #include "domain/region_cylinder.h"
@@ -18,6 +17,7 @@
 #include "domain/region_sphere.h"
 #include "domain/region_union.h"
 #include "sph/kernels.h"
+#include "sph/mass_auto.h"
 #include "test_session.h"
 
 using namespace sph;

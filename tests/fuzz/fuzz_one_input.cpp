@@ -15,7 +15,7 @@
 #include "app/registry.h"
 #include "app/session.h"
 #include "core/error.h"
-#include "io/path_policy.h"
+#include "core/path_policy.h"
 #include "shell/interpreter.h"
 
 namespace sph::fuzz {

@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "io/output_file.h"
+#include "core/output_file.h"
 
 namespace fs = std::filesystem;
 using namespace sph;

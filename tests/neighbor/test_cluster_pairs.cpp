@@ -9,6 +9,7 @@
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "neighbor/random_patch.h"
+#include "parallel/domain_exchange.h"
 #include "sph/force_loop.h"
 
 using namespace sph;
@@ -20,7 +21,7 @@ void addGhosts(Particles& P, int perSide, double dx) {
   for (size_t i = 0; i < P.owned(); ++i) {
     if (P.x[i][1] < 3.0 * dx) P.addGhost(i, Vec3(0.0, perSide * dx, 0.0));
   }
-  P.refreshGhosts();
+  refreshGhosts(P);
 }
 
 // shares[p * n + q]: how often particle p receives the share of its pair with q from the

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/system.h"
+#include "state/system.h"
 
 namespace sph::test {
 

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "commands/test_session.h"
-#include "io/output_file.h"
+#include "core/output_file.h"
 #include "shell/run_binary.h"
 
 namespace fs = std::filesystem;

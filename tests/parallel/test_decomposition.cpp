@@ -99,7 +99,7 @@ TEST_CASE(
       P.rho[i] += 1.0, P.v[i] = Vec3(0.5, -0.25, 0.0), images.rho[i] += 1.0;
       images.v[i] = P.v[i];
     }
-    P.refreshGhosts(), images.refreshGhosts();
+    refreshGhosts(P), refreshGhosts(images);
     CHECK(ghostSet(P) == ghostSet(images));
     for (size_t g = P.owned(); g < P.size(); ++g) {
       CHECK(P.rho[g] == 1001.0 + static_cast<double>(P.id[g] - 1));

@@ -2,7 +2,7 @@
 // Builds small scenes directly in a System (no scene commands), for physics tests.
 #include <random>
 
-#include "app/system.h"
+#include "state/system.h"
 
 namespace sph::test {
 

@@ -4,7 +4,7 @@
 
 #include "fixes/fix_nve_sph.h"
 #include "output/output_fixture.h"
-#include "run/run_context.h"
+#include "state/run_context.h"
 
 using namespace sph;
 

@@ -11,11 +11,11 @@
 
 #include "../commands/test_session.h"
 #include "../shell/run_binary.h"
-#include "app/config_journal.h"
 #include "app/restart_file.h"
 #include "app/state_description.h"
 #include "io/binary_stream.h"
 #include "run/run_state_digest.h"
+#include "state/config_journal.h"
 
 using namespace sph;
 using sph::test::TestSession;

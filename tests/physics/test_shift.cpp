@@ -9,9 +9,9 @@
 #include "fixes/fix_sph_shift.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/periodic_ghosts.h"
-#include "run/run_context.h"
 #include "scene_builder.h"
 #include "sph/kernels.h"
+#include "state/run_context.h"
 
 using namespace sph;
 using sph::test::TestSession;

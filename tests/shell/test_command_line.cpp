@@ -7,7 +7,7 @@
 
 #include "app/registry.h"
 #include "app/version.h"
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 #include "shell/interpreter.h"
 #include "shell/run_binary.h"
 

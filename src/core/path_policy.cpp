@@ -1,4 +1,4 @@
-#include "io/path_policy.h"
+#include "core/path_policy.h"
 
 #include <atomic>
 #include <filesystem>

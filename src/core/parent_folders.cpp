@@ -1,4 +1,4 @@
-#include "io/parent_folders.h"
+#include "core/parent_folders.h"
 
 #include <filesystem>
 #include <system_error>

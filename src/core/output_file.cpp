@@ -1,4 +1,4 @@
-#include "io/output_file.h"
+#include "core/output_file.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -15,8 +15,8 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "io/parent_folders.h"
-#include "io/path_policy.h"
+#include "core/parent_folders.h"
+#include "core/path_policy.h"
 
 namespace sph {
 

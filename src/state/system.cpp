@@ -1,6 +1,6 @@
-#include "app/system.h"
+#include "state/system.h"
 
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 
 namespace sph {
 

@@ -1,4 +1,4 @@
-#include "app/config_journal.h"
+#include "state/config_journal.h"
 
 #include <algorithm>
 #include <map>

@@ -6,21 +6,21 @@
 #include <string>
 #include <vector>
 
-#include "app/config_journal.h"
 #include "domain/box.h"
 #include "domain/lattice.h"
 #include "domain/region.h"
-#include "fixes/fix.h"
 #include "neighbor/neighbor_build_record.h"
 #include "neighbor/neighbor_settings.h"
-#include "output/compute.h"
-#include "output/dump.h"
-#include "output/thermo_settings.h"
 #include "parallel/decomposition.h"
 #include "particles/groups.h"
 #include "particles/particles.h"
-#include "run/restart_settings.h"
 #include "sph/pair_sph_params.h"
+#include "state/compute.h"
+#include "state/config_journal.h"
+#include "state/dump.h"
+#include "state/fix.h"
+#include "state/restart_settings.h"
+#include "state/thermo_settings.h"
 
 namespace sph {
 

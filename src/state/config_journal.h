@@ -3,7 +3,7 @@
 #include <string_view>
 #include <vector>
 
-#include "app/registry.h"
+#include "state/restart_role.h"
 
 namespace sph {
 

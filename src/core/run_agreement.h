@@ -1,8 +1,8 @@
 #pragma once
 #include <string>
 
+#include "core/communicator.h"
 #include "core/error.h"
-#include "parallel/communicator.h"
 
 namespace sph {
 

@@ -1,9 +1,9 @@
 #pragma once
-#include "app/system.h"
 #include "core/log.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "sph/physics_config.h"
+#include "state/system.h"
 
 namespace sph {
 

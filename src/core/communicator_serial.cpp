@@ -1,7 +1,7 @@
 // The Communicator of a build without MPI: one rank, every operation the identity.
 #include <cstdlib>
 
-#include "parallel/communicator.h"
+#include "core/communicator.h"
 
 namespace sph {
 

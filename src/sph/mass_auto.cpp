@@ -1,4 +1,4 @@
-#include "domain/mass_auto.h"
+#include "sph/mass_auto.h"
 
 #include <cmath>
 #include <cstdint>
