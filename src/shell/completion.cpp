@@ -28,6 +28,15 @@ std::vector<std::string> idsOf(const List& list) {
   return ids;
 }
 
+// The particle fields a dump or compute reduce takes (3-vectors too where `vectors`) and
+// LAMMPS's scaled and unwrapped coordinates.
+void appendFields(bool vectors, std::vector<std::string>& out) {
+  for (const ParticleFieldInfo& f : particleFields()) {
+    if (f.components == 1 || vectors) out.emplace_back(f.name);
+  }
+  for (const char* c : {"xs", "ys", "zs", "xu", "yu", "zu"}) out.emplace_back(c);
+}
+
 std::vector<std::string> regionIds(const System& system) {
   std::vector<std::string> ids;
   for (const auto& [id, region] : system.regions) ids.push_back(id);
@@ -77,14 +86,36 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
       addStyles(registry, EntryKind::ComputeStyle, all);
     } else if (command == "region" && n == 2) {
       addStyles(registry, EntryKind::RegionStyle, all);
+      all.emplace_back("delete");  // region ID delete
     } else if (command == "help" && n == 1) {
       for (const auto& e : registry.all()) all.push_back(e.name);
     } else if ((command == "variable" && n == 1) || command == "next") {
       all = session.variables().names();
     } else if (command == "variable" && n == 2) {
       all = {"index", "loop", "equal", "string", "atom", "delete"};
-    } else if ((command == "group" || command == "velocity") && n == 1) {
+    } else if ((command == "group" || command == "velocity" || command == "write_dump") && n == 1) {
       all = groups;
+    } else if (command == "group" && n == 2) {
+      all = {"type", "id", "region", "subtract", "union", "intersect", "empty", "clear", "delete"};
+    } else if ((command == "group" && n >= 3 &&
+                (words[2] == "subtract" || words[2] == "union" || words[2] == "intersect")) ||
+               words[n - 1] == "group") {
+      // group A union B C..., set group G, delete_atoms group G
+      all = groups;
+    } else if (command == "set" && n == 1) {
+      all = {"atom", "type", "group", "region"};
+    } else if (command == "delete_atoms" && n == 1) {
+      all = {"region", "group"};
+    } else if (command == "write_dump" && n == 2) {
+      addStyles(registry, EntryKind::DumpStyle, all);
+    } else if (command == "compute_modify" && n == 1) {
+      all = {"thermo_temp"};  // the only compute compute_modify takes
+    } else if (command == "compute" && n == 4 && words[3] == "reduce") {
+      all = {"sum", "min", "max", "ave"};
+    } else if (command == "compute" && n == 5 && words[3] == "reduce") {
+      appendFields(false, all);
+    } else if (command == "region" && n >= 4 && (words[2] == "union" || words[2] == "intersect")) {
+      all = regionIds(session.system());
     } else if (command == "unfix" && n == 1) {
       all = idsOf(session.system().fixes);
     } else if ((command == "undump" || command == "dump_modify") && n == 1) {
@@ -98,12 +129,10 @@ Completion completeWord(const Session& session, std::string_view lineBefore,
       all = {"one", "custom"};
     } else if (command == "thermo_style" && n >= 2 && words[1] == "custom") {
       for (std::string_view k : thermoKeywordNames()) all.emplace_back(k);
-    } else if (command == "dump" && n >= 6 && words[3] == "custom") {
-      // The fields of dump custom: one-component particle fields and LAMMPS's coordinates.
-      for (const ParticleFieldInfo& f : particleFields()) {
-        if (f.components == 1) all.emplace_back(f.name);
-      }
-      for (const char* c : {"xs", "ys", "zs", "xu", "yu", "zu"}) all.emplace_back(c);
+    } else if ((command == "dump" && n >= 6 && (words[3] == "custom" || words[3] == "vtu")) ||
+               (command == "write_dump" && n >= 4)) {
+      // The fields of dump custom and vtu (vtu's 3-vectors too), also after write_dump.
+      appendFields(words[command == "dump" ? 3 : 2] == "vtu", all);
     } else if (command == "info" && n == 1) {
       all = {"system", "particles", "fixes", "pairs", "variables"};
     } else if (command == "echo" && n == 1) {

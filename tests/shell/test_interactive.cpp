@@ -303,6 +303,35 @@ TEST_CASE("interactive: TAB completes thermo keywords, dump fields and file name
   CHECK(file);
 }
 
+TEST_CASE("interactive: TAB completes group, region and compute IDs where a command takes one",
+          "[interactive]") {
+  TempDir dir;
+  TmuxSph t(dir);
+  REQUIRE(t.waitForPrompt(1));
+  REQUIRE(t.command("region tank block 0 1 0 1 0 1 units box"));
+  REQUIRE(t.command("create_box 1 tank"));
+  REQUIRE(t.command("group fluid region tank"));
+  REQUIRE(t.command("compute rhomax all reduce max rho"));
+  t.type("delete_atoms group fl");
+  t.press("Tab");
+  const bool group = t.waitFor(
+      [](const auto& l) { return TmuxSph::lastIn(l) == "sph> delete_atoms group fluid"; });
+  SCREEN_INFO(t);
+  CHECK(group);
+  t.press("C-u");
+  t.type("region both union 2 ta");
+  t.press("Tab");
+  const bool region = t.waitFor(
+      [](const auto& l) { return TmuxSph::lastIn(l) == "sph> region both union 2 tank"; });
+  CHECK(region);
+  t.press("C-u");
+  t.type("uncompute rh");
+  t.press("Tab");
+  const bool compute =
+      t.waitFor([](const auto& l) { return TmuxSph::lastIn(l) == "sph> uncompute rhomax"; });
+  CHECK(compute);
+}
+
 TEST_CASE("interactive: TAB completes variable names after v_", "[interactive]") {
   TempDir dir;
   TmuxSph t(dir);

@@ -89,4 +89,40 @@ TEST_CASE("existing IDs complete where a command expects them", "[completion]") 
         std::vector<std::string>{"c_rmax"});
   CHECK(completeWord(session, "thermo_style custom step ", "f_f").candidates ==
         std::vector<std::string>{"f_fall", "f_flow"});
+  // Groups wherever a command takes one.
+  session.interpreter().executeLine("group fluid region tank");
+  session.interpreter().executeLine("group far region tap");
+  const std::vector<std::string> fGroups{"far", "fluid"};
+  for (const char* line : {"set group ", "delete_atoms group ", "group both union ",
+                           "group both subtract all ", "write_dump ", "velocity "}) {
+    INFO(line);
+    CHECK(completeWord(session, line, "f").candidates == fGroups);
+  }
+  CHECK(completeWord(session, "set ", "").candidates ==
+        std::vector<std::string>{"atom", "group", "region", "type"});
+  CHECK(completeWord(session, "delete_atoms ", "").candidates ==
+        std::vector<std::string>{"group", "region"});
+  CHECK(completeWord(session, "group g ", "").candidates ==
+        std::vector<std::string>{"clear", "delete", "empty", "id", "intersect", "region",
+                                 "subtract", "type", "union"});
+  // Regions: in union and intersect, and `region ID delete`.
+  CHECK(completeWord(session, "region both union 2 ", "ta").candidates ==
+        std::vector<std::string>{"tank", "tap"});
+  CHECK(completeWord(session, "region tap ", "d").candidates == std::vector<std::string>{"delete"});
+  CHECK(completeWord(session, "region tap ", "c").candidates ==
+        std::vector<std::string>{"cone", "cylinder"});
+  // compute_modify's one compute, and compute reduce's modes and inputs.
+  CHECK(completeWord(session, "compute_modify ", "").candidates ==
+        std::vector<std::string>{"thermo_temp"});
+  CHECK(completeWord(session, "compute m all reduce ", "m").candidates ==
+        std::vector<std::string>{"max", "min"});
+  CHECK(completeWord(session, "compute m all reduce max ", "rh").candidates ==
+        std::vector<std::string>{"rho"});
+  // Fields: dump vtu takes the 3-vectors, dump custom and write_dump custom the components.
+  CHECK(completeWord(session, "dump d all vtu 10 out/d_*.vtu ", "ve").candidates ==
+        std::vector<std::string>{"velocity"});
+  CHECK(completeWord(session, "write_dump all custom out/d.txt ", "v").candidates ==
+        std::vector<std::string>{"vx", "vy", "vz"});
+  CHECK(completeWord(session, "write_dump all ", "").candidates ==
+        std::vector<std::string>{"custom", "vtu"});
 }
