@@ -159,8 +159,9 @@ add_dependencies(sph_tests sph)
 include(Catch)
 # ctest -j2 runs two test processes on two cores: one OpenMP thread each, or they oversubscribe
 # the machine 10-20x (tests of threading set their own thread count).
+# A test that prints "SKIPPED:" (the MPI tests of a build without MPI) is reported as skipped.
 catch_discover_tests(sph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-                     PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+                     PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
 if(SPH_FUZZ)
   add_executable(sph_fuzz tests/fuzz/fuzz_target.cpp tests/fuzz/fuzz_one_input.cpp)

@@ -6,12 +6,24 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <sstream>
 
 #include "shell/run_binary.h"
 
+// A build without MPI (SPH_MPI off) keeps these tests, and each reports itself skipped:
+// ctest marks a test whose output has "SKIPPED:" as skipped (CMakeLists.txt).
 #ifdef SPH_MPI
+#define SKIP_WITHOUT_MPI()
+#else
+#define SKIP_WITHOUT_MPI()                                                    \
+  do {                                                                        \
+    std::cout << "SKIPPED: sph was built without MPI (cmake -DSPH_MPI=ON)\n"; \
+    return;                                                                   \
+  } while (false)
+#endif
+
 namespace {
 using sphtest::countOf;
 using sphtest::RunOptions;
@@ -154,6 +166,7 @@ void checkReproduces(const std::string& script, const std::vector<std::string>& 
 
 TEST_CASE("mpi: the dam break on 2 and 4 ranks is the serial run to 1e-10 over 100 steps",
           "[mpi]") {
+  SKIP_WITHOUT_MPI();
   checkReproduces("tests/parallel/dambreak_final.sph",
                   {"-var", "resolution", "10", "-var", "T_end", "0.26"}, {2, 4}, 1e-10);
 }
@@ -161,17 +174,20 @@ TEST_CASE("mpi: the dam break on 2 and 4 ranks is the serial run to 1e-10 over 1
 TEST_CASE(
     "mpi: a periodic Taylor-Green box on 2 and 4 ranks is the serial run to 1e-10 over 120 steps",
     "[mpi]") {
+  SKIP_WITHOUT_MPI();
   checkReproduces("tests/parallel/taylor_green_final.sph",
                   {"-var", "N", "24", "-var", "tend", "0.1"}, {2, 4}, 1e-10);
 }
 
 TEST_CASE("mpi: the shock tube on 2 and 4 ranks is the serial run to 1e-10 over 100 steps",
           "[mpi]") {
+  SKIP_WITHOUT_MPI();
   checkReproduces("tests/parallel/shocktube_final.sph", {"-var", "steps", "100"}, {2, 4}, 1e-10);
 }
 
 TEST_CASE("mpi: balance evens out the dam break's ranks, and the run stays the serial one",
           "[mpi]") {
+  SKIP_WITHOUT_MPI();
   TempDir dir;
   const std::vector<std::string> vars{"-var", "resolution", "10", "-var", "T_end", "0.26"};
   runScript(0, "tests/parallel/dambreak_balanced.sph", vars, dir, "serial");
@@ -198,6 +214,7 @@ TEST_CASE("mpi: balance evens out the dam break's ranks, and the run stays the s
 }
 
 TEST_CASE("mpi: write_data on 2 ranks writes the particles a serial run writes", "[mpi]") {
+  SKIP_WITHOUT_MPI();
   TempDir dir;
   const std::string script = dir.write("scene.sph",
                                        "dimension 2\n"
@@ -234,6 +251,7 @@ TEST_CASE("mpi: write_data on 2 ranks writes the particles a serial run writes",
 }
 
 TEST_CASE("mpi: a run that fails in one subdomain stops every rank with one ERROR line", "[mpi]") {
+  SKIP_WITHOUT_MPI();
   // A tank under gravity pointing up, with a time step 100x too large: the top row leaves
   // the box first, in the top subdomain, which is not rank 0's (processors 1 * *).
   TempDir dir;
@@ -276,6 +294,7 @@ TEST_CASE("mpi: a run that fails in one subdomain stops every rank with one ERRO
 
 TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the run would have",
           "[mpi]") {
+  SKIP_WITHOUT_MPI();
   // Taylor-Green, 60 steps, a restart file, 60 more: against 120 steps without a stop.
   TempDir dir;
   const std::vector<std::string> half{"-var", "N", "24", "-var", "tend", "0.05"};
@@ -300,9 +319,9 @@ TEST_CASE("mpi: a restart file written on N ranks continues on M ranks as the ru
         1e-10);
   }
 }
-#endif
 
 TEST_CASE("mpi: a log that cannot be written stops every rank with one ERROR line", "[mpi]") {
+  SKIP_WITHOUT_MPI();
   // Only rank 0 writes the log, so only it sees the full device: after a command and during a
   // run alike, every rank must stop with it rather than wait for it in the next exchange.
   TempDir dir;
@@ -329,6 +348,7 @@ TEST_CASE("mpi: a log that cannot be written stops every rank with one ERROR lin
 }
 
 TEST_CASE("mpi: a request beyond the machine's memory is refused on every rank at once", "[mpi]") {
+  SKIP_WITHOUT_MPI();
   TempDir dir;
   const std::string script =
       dir.write("huge.sph",
