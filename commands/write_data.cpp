@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "app/session.h"
-#include "app/version.h"
+#include "core/version.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
 #include "core/run_agreement.h"

@@ -9,7 +9,7 @@
 #include "app/command_reference.h"
 #include "app/registry.h"
 #include "app/session.h"
-#include "app/version.h"
+#include "core/version.h"
 #include "core/communicator.h"
 #include "core/error.h"
 #include "core/interrupt.h"

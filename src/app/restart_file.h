@@ -7,18 +7,9 @@ namespace sph {
 
 class Session;
 
-// The restart file: the complete state of a session, so that a run read back from it goes on
-// exactly as if it had never stopped (same thread count), bit for bit.
-//
-//   "SPHRSTRT"  u32 format version  u64 payload bytes  u64 checksum of the payload  payload
-//
-// The payload (little-endian, io/binary_stream.h): the sph version that wrote it; the
-// configuration journal (the units, boundary, lattice, region, pair_style, pair_coeff, fix,
-// compute, dump, thermo, neighbor ... commands that built the scene, as substituted words);
-// the scene (box, types and masses, groups, every field of every particle in memory order);
-// step, time, time step, lost particles and the last neighbour build; each fix's and dump's
-// internal state; the variables.
-inline constexpr std::uint32_t kRestartFormatVersion = 4;
+// The restart file of a session (its format: io/restart_format.h): its complete state, so that
+// a run read back from it goes on exactly as if it had never stopped (same thread count), bit
+// for bit.
 
 // Writes the session's state to `path`, a temporary file renamed into place. Throws RunError
 // "cannot write 'PATH': REASON".

@@ -14,6 +14,7 @@
 #include "app/restart_file.h"
 #include "app/state_description.h"
 #include "io/binary_stream.h"
+#include "io/restart_format.h"
 #include "run/run_state_digest.h"
 #include "state/config_journal.h"
 

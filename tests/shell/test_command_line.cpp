@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/registry.h"
-#include "app/version.h"
+#include "core/version.h"
 #include "core/communicator.h"
 #include "shell/interpreter.h"
 #include "shell/run_binary.h"

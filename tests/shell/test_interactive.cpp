@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/version.h"
+#include "core/version.h"
 #include "shell/run_binary.h"
 
 using sphtest::RunOptions;

@@ -15,8 +15,8 @@ const std::vector<std::vector<std::string>> kLayers = {
     {"core"},          // errors, log, expressions, variables, files, MPI communicator
     {"particles"},     // the particle store
     {"domain"},        // box, lattices, regions
-    {"io"},            // data files, binary streams
     {"neighbor"},      // cell grid, ghosts, cluster pairs, neighbour lists
+    {"io"},            // data files, binary streams, the restart format
     {"parallel"},      // decomposition, migration, halo, load balance
     {"sph"},           // kernels, equations of state, the pair loop
     {"state"},         // what fixes, outputs and the run loop share: System
