@@ -3,17 +3,14 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "commands/particle_value_compute.h"
 #include "shell/args.h"
 
 namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  // `compute` checked ID, GROUP and the style.
-  args.expectCount(4, 0, 0, "no arguments after ke");
-  System& system = session.system();
-  system.computes.push_back(
-      std::make_unique<ComputeKe>(args[1], args[2], *system.groups.bit(args[2])));
+  addWordlessCompute<ComputeKe>(session, args);
 }
 }  // namespace
 

@@ -7,9 +7,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  args.expectCount(4, 0, 0, "no arguments after nve");
-  const FixTarget t = fixTarget(session, args);
-  installFix(session, std::make_unique<FixNveSph>(t.id, t.group, t.groupBit, false));
+  installWordlessFix<FixNveSph>(session, args, false);
   session.log().note(
       "fix nve: sph's particles are SPH particles, so this is fix nve/sph (velocity Verlet for "
       "x and v, with rho and e advanced where the density and energy equations give them), as "

@@ -8,9 +8,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  args.expectCount(4, 0, 0, "no arguments after nve/sph");
-  const FixTarget t = fixTarget(session, args);
-  installFix(session, std::make_unique<FixNveSph>(t.id, t.group, t.groupBit, false));
+  installWordlessFix<FixNveSph>(session, args, false);
 }
 }  // namespace
 

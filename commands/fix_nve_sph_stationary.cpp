@@ -7,9 +7,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  args.expectCount(4, 0, 0, "no arguments after nve/sph/stationary");
-  const FixTarget t = fixTarget(session, args);
-  installFix(session, std::make_unique<FixNveSph>(t.id, t.group, t.groupBit, true));
+  installWordlessFix<FixNveSph>(session, args, true);
 }
 }  // namespace
 

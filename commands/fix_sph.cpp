@@ -7,10 +7,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  args.expectCount(4, 0, 0, "no arguments after sph");
-  const FixTarget t = fixTarget(session, args);
-  installFix(session, std::make_unique<FixNveSph>(t.id, t.group, t.groupBit, false,
-                                                  FixNveSph::Scheme::Lammps));
+  installWordlessFix<FixNveSph>(session, args, false, FixNveSph::Scheme::Lammps);
 }
 }  // namespace
 

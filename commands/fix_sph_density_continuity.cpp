@@ -7,9 +7,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  args.expectCount(4, 0, 0, "no arguments after sph/density/continuity");
-  const FixTarget t = fixTarget(session, args);
-  installFix(session, std::make_unique<FixSphDensityContinuity>(t.id, t.group, t.groupBit));
+  installWordlessFix<FixSphDensityContinuity>(session, args);
 }
 }  // namespace
 

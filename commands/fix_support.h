@@ -34,6 +34,15 @@ inline void installFix(Session& session, std::unique_ptr<Fix> fix) {
   session.system().fixes.push_back(std::move(fix));
 }
 
+// `fix ID GROUP STYLE` for a style that takes no words after its name: FixType built from the
+// ID, the group and `extra`.
+template <typename FixType, typename... Extra>
+void installWordlessFix(Session& session, const Args& args, Extra... extra) {
+  args.expectCount(4, 0, 0, "no arguments after " + args[3]);
+  const FixTarget t = fixTarget(session, args);
+  installFix(session, std::make_unique<FixType>(t.id, t.group, t.groupBit, extra...));
+}
+
 // FX FY FZ of setforce and addforce (words 4-6): numbers, or NULL where `allowNull`; FZ is 0
 // (or NULL) in a 2D scene.
 std::array<std::optional<double>, 3> forceComponents(const Session& session, const Args& args,

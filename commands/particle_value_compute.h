@@ -1,6 +1,7 @@
 #pragma once
-// What the per-particle quantity computes share (sph/rho/atom, sph/p/atom, sph/e/atom,
-// ke/atom): no arguments, and one ComputeParticleValue.
+// What the computes without words share: the per-particle quantities (sph/rho/atom,
+// sph/p/atom, sph/e/atom, sph/t/atom, ke/atom: one ComputeParticleValue each), ke and
+// sph/integrity/atom.
 #include <fmt/format.h>
 
 #include <memory>
@@ -18,6 +19,16 @@ inline void addParticleValueCompute(Session& session, const Args& args,
   System& system = session.system();
   system.computes.push_back(std::make_unique<ComputeParticleValue>(
       args[1], args[2], *system.groups.bit(args[2]), quantity));
+}
+
+// `compute ID GROUP STYLE` for another compute that takes no words: ComputeType built from
+// the ID, the group's name and its bit.
+template <typename ComputeType>
+void addWordlessCompute(Session& session, const Args& args) {
+  args.expectCount(4, 0, 0, "no arguments after " + args[3]);
+  System& system = session.system();
+  system.computes.push_back(
+      std::make_unique<ComputeType>(args[1], args[2], *system.groups.bit(args[2])));
 }
 
 }  // namespace sph::commands

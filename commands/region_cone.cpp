@@ -12,14 +12,12 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  const int axis = static_cast<int>(args.choice(3, {"x", "y", "z"}, "the axis x, y or z"));
+  const RegionAxis a = regionAxis(args, 3);
   const bool planar = session.system().dimension == 2;
-  if (planar && axis == 2) {
+  if (planar && a.axis == 2) {
     args.fail(3, "the axis x or y in 2D (a z cone has no extent in the x-y plane)");
   }
-  const double c1 = args.real(4, "C1, the centre's first coordinate across the axis (a number)");
-  const double c2 = args.real(5, "C2, the centre's second coordinate across the axis (a number)");
-  if (planar && c2 != 0.0) args.fail(5, "C2 = 0 in 2D (the centre's z)");
+  if (planar && a.c2 != 0.0) args.fail(5, "C2 = 0 in 2D (the centre's z)");
   const double radLo = args.nonNegativeReal(6, "RADLO, the radius at LO (>= 0)");
   const double radHi = args.nonNegativeReal(7, "RADHI, the radius at HI (>= 0)");
   if (radLo == 0.0 && radHi == 0.0) args.fail(7, "RADLO or RADHI > 0");
@@ -28,16 +26,14 @@ void run(Session& session, const Args& args) {
   if (lo >= hi) args.fail(9, "HI > LO");
   const RegionOptions o = regionOptions(args, 10);
   const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
-  // The axes across the cone, in order: y z for x, x z for y, x y for z.
-  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
   ConeParams p;
-  p.axis = axis;
-  p.c1 = c1 * scale[a1];
-  p.c2 = c2 * scale[a2];
-  p.radLo = radLo * scale[a1];
-  p.radHi = radHi * scale[a1];
-  p.lo = lo * scale[axis];
-  p.hi = hi * scale[axis];
+  p.axis = a.axis;
+  p.c1 = a.c1 * scale[a.across1];
+  p.c2 = a.c2 * scale[a.across2];
+  p.radLo = radLo * scale[a.across1];
+  p.radHi = radHi * scale[a.across1];
+  p.lo = lo * scale[a.axis];
+  p.hi = hi * scale[a.axis];
   p.sideIn = o.sideIn;
   session.system().regions[args[1]] = std::make_shared<ConeRegion>(p);
 }

@@ -12,24 +12,20 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  const int axis = static_cast<int>(args.choice(3, {"x", "y", "z"}, "the axis x, y or z"));
-  const double c1 = args.real(4, "C1, the centre's first coordinate across the axis (a number)");
-  const double c2 = args.real(5, "C2, the centre's second coordinate across the axis (a number)");
+  const RegionAxis a = regionAxis(args, 3);
   const double radius = args.positiveReal(6, "R, the radius (> 0)");
   const double lo = bound(args, 7, true, "LO, a number or INF");
   const double hi = bound(args, 8, false, "HI, a number or INF");
   if (lo > hi) args.fail(8, "HI >= LO");
   const RegionOptions o = regionOptions(args, 9);
   const Vec3 scale = unitScale(session, args, o.latticeUnits, o.unitsWord);
-  // The axes across the cylinder, in order: y z for x, x z for y, x y for z.
-  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
   CylinderParams p;
-  p.axis = axis;
-  p.c1 = c1 * scale[a1];
-  p.c2 = c2 * scale[a2];
-  p.radius = radius * scale[a1];
-  p.lo = lo * scale[axis];
-  p.hi = hi * scale[axis];
+  p.axis = a.axis;
+  p.c1 = a.c1 * scale[a.across1];
+  p.c2 = a.c2 * scale[a.across2];
+  p.radius = radius * scale[a.across1];
+  p.lo = lo * scale[a.axis];
+  p.hi = hi * scale[a.axis];
   p.sideIn = o.sideIn;
   p.planar = session.system().dimension == 2;
   session.system().regions[args[1]] = std::make_shared<CylinderRegion>(p);

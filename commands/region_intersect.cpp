@@ -1,8 +1,6 @@
 // region ID intersect N ID1 ID2 ... [side in|out]
 #include "domain/region_intersect.h"
 
-#include <memory>
-
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
@@ -12,11 +10,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  RegionMembers members = regionMembers(session, args);
-  IntersectParams p;
-  p.members = std::move(members.members);
-  p.sideIn = members.sideIn;
-  session.system().regions[args[1]] = std::make_shared<IntersectRegion>(std::move(p));
+  defineCombinedRegion<IntersectParams, IntersectRegion>(session, args);
 }
 }  // namespace
 

@@ -1,8 +1,6 @@
 // region ID union N ID1 ID2 ... [side in|out]
 #include "domain/region_union.h"
 
-#include <memory>
-
 #include "app/session.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
@@ -12,11 +10,7 @@ namespace sph::commands {
 
 namespace {
 void run(Session& session, const Args& args) {
-  RegionMembers members = regionMembers(session, args);
-  UnionParams p;
-  p.members = std::move(members.members);
-  p.sideIn = members.sideIn;
-  session.system().regions[args[1]] = std::make_shared<UnionRegion>(std::move(p));
+  defineCombinedRegion<UnionParams, UnionRegion>(session, args);
 }
 }  // namespace
 

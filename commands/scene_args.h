@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -136,6 +137,34 @@ inline RegionMembers regionMembers(const Session& session, const Args& args) {
   }
   m.sideIn = regionOptions(args, 4 + static_cast<size_t>(n)).sideIn;
   return m;
+}
+
+// The axis (word i: x, y or z) and the centre C1 C2 across it (words i+1, i+2) of region
+// cylinder and cone, with the two axes across in order: y z for x, x z for y, x y for z.
+struct RegionAxis {
+  int axis = 2, across1 = 0, across2 = 1;
+  double c1 = 0.0, c2 = 0.0;  // as given (the command scales them)
+};
+
+inline RegionAxis regionAxis(const Args& args, size_t i) {
+  RegionAxis a;
+  a.axis = static_cast<int>(args.choice(i, {"x", "y", "z"}, "the axis x, y or z"));
+  a.across1 = a.axis == 0 ? 1 : 0;
+  a.across2 = a.axis == 2 ? 1 : 2;
+  a.c1 = args.real(i + 1, "C1, the centre's first coordinate across the axis (a number)");
+  a.c2 = args.real(i + 2, "C2, the centre's second coordinate across the axis (a number)");
+  return a;
+}
+
+// region ID union|intersect N ID1 ID2 ... [side in|out]: the region CombinedRegion of the
+// members as they are now.
+template <typename Params, typename CombinedRegion>
+void defineCombinedRegion(Session& session, const Args& args) {
+  RegionMembers members = regionMembers(session, args);
+  Params p;
+  p.members = std::move(members.members);
+  p.sideIn = members.sideIn;
+  session.system().regions[args[1]] = std::make_shared<CombinedRegion>(std::move(p));
 }
 
 // A region bound: a number, or INF / -INF for an unbounded side. As in LAMMPS, the sign of

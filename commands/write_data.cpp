@@ -2,10 +2,10 @@
 #include <fmt/format.h>
 
 #include "app/session.h"
-#include "core/version.h"
 #include "commands/commands.h"
 #include "commands/scene_args.h"
 #include "core/run_agreement.h"
+#include "core/version.h"
 #include "io/data_file.h"
 #include "parallel/domain_exchange.h"
 #include "shell/args.h"

@@ -312,24 +312,19 @@ TEST_CASE("interactive: TAB completes group, region and compute IDs where a comm
   REQUIRE(t.command("create_box 1 tank"));
   REQUIRE(t.command("group fluid region tank"));
   REQUIRE(t.command("compute rhomax all reduce max rho"));
-  t.type("delete_atoms group fl");
-  t.press("Tab");
-  const bool group = t.waitFor(
-      [](const auto& l) { return TmuxSph::lastIn(l) == "sph> delete_atoms group fluid"; });
-  SCREEN_INFO(t);
-  CHECK(group);
-  t.press("C-u");
-  t.type("region both union 2 ta");
-  t.press("Tab");
-  const bool region = t.waitFor(
-      [](const auto& l) { return TmuxSph::lastIn(l) == "sph> region both union 2 tank"; });
-  CHECK(region);
-  t.press("C-u");
-  t.type("uncompute rh");
-  t.press("Tab");
-  const bool compute =
-      t.waitFor([](const auto& l) { return TmuxSph::lastIn(l) == "sph> uncompute rhomax"; });
-  CHECK(compute);
+  for (const auto& [typed, completed] :
+       {std::pair<std::string, std::string>{"delete_atoms group fl", "delete_atoms group fluid"},
+        {"region both union 2 ta", "region both union 2 tank"},
+        {"uncompute rh", "uncompute rhomax"}}) {
+    INFO(typed);
+    t.type(typed);
+    t.press("Tab");
+    const bool done =
+        t.waitFor([&](const auto& l) { return TmuxSph::lastIn(l) == "sph> " + completed; });
+    SCREEN_INFO(t);
+    CHECK(done);
+    t.press("C-u");
+  }
 }
 
 TEST_CASE("interactive: TAB completes variable names after v_", "[interactive]") {
