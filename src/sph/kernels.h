@@ -69,6 +69,35 @@ struct WendlandKernel {
   }
 };
 
+// Wendland C4 (Wendland 1995; Dehnen & Aly 2012 table 1), support 2h, q = r/h:
+//   W = α_d (1 - q/2)^6 (35/12 q² + 3q + 1) for q < 2,
+//   α_d = 9/(4π h²) in 2D, 495/(256π h³) in 3D.
+// dW/dq = -(14/3) α_d q (1 + 5q/2)(1 - q/2)^5, so (1/r) dW/dr = -(14/3) α_d/h² (1 + 5q/2)
+// (1 - q/2)^5, without a 1/q singularity. Smoother than C2, and so less prone to pairing at
+// large neighbour numbers (Dehnen & Aly 2012, section 2.3).
+template <int Dim>
+struct WendlandC4Kernel {
+  static constexpr int dimension = Dim;
+  double h, invH, norm;
+  explicit WendlandC4Kernel(double smoothing)
+      : h(smoothing),
+        invH(1.0 / smoothing),
+        norm((Dim == 2 ? 9.0 / (4.0 * std::numbers::pi) : 495.0 / (256.0 * std::numbers::pi)) /
+             std::pow(smoothing, Dim)) {}
+  double support() const { return 2.0 * h; }
+  double W(double r) const { return r * invH < 2.0 ? WInside(r) : 0.0; }
+  double gradFactor(double r) const { return r * invH < 2.0 ? gradFactorInside(r) : 0.0; }
+  // The same for r < 2h, without the range check (the pair loop masks r < 2h itself).
+  double WInside(double r) const {
+    const double q = r * invH, t = 1.0 - 0.5 * q, t2 = t * t;
+    return norm * t2 * t2 * t2 * ((35.0 / 12.0 * q + 3.0) * q + 1.0);
+  }
+  double gradFactorInside(double r) const {
+    const double q = r * invH, t = 1.0 - 0.5 * q, t2 = t * t;
+    return -(14.0 / 3.0) * norm * invH * invH * (1.0 + 2.5 * q) * t2 * t2 * t;
+  }
+};
+
 // Lucy (1977), the kernel of LAMMPS's SPH package, support s = 2h, q = r/s:
 //   W = σ/s^d (1 + 3q)(1 - q)³ for q < 1, σ = 5/π in 2D, 105/(16π) in 3D.
 // dW/dq = -12 q (1 - q)², so (1/r) dW/dr = -12 σ/s^(d+2) (1 - q)², without a 1/q singularity.
@@ -121,10 +150,12 @@ template <typename F>
 decltype(auto) withKernel(KernelKind kind, int dimension, double h, F&& f) {
   if (dimension == 2) {
     if (kind == KernelKind::Wendland) return f(WendlandKernel<2>(h));
+    if (kind == KernelKind::WendlandC4) return f(WendlandC4Kernel<2>(h));
     if (kind == KernelKind::Lucy) return f(LucyKernel<2>(h));
     return f(CubicSplineKernel<2>(h));
   }
   if (kind == KernelKind::Wendland) return f(WendlandKernel<3>(h));
+  if (kind == KernelKind::WendlandC4) return f(WendlandC4Kernel<3>(h));
   if (kind == KernelKind::Lucy) return f(LucyKernel<3>(h));
   return f(CubicSplineKernel<3>(h));
 }

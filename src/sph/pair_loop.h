@@ -92,6 +92,8 @@ template <typename Kernel>
 LoopFunction selectLoop(Traversal traversal, unsigned terms);
 extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<WendlandKernel<3>>(Traversal, unsigned);
+extern template LoopFunction selectLoop<WendlandC4Kernel<2>>(Traversal, unsigned);
+extern template LoopFunction selectLoop<WendlandC4Kernel<3>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<CubicSplineKernel<2>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned);
 extern template LoopFunction selectLoop<LucyKernel<2>>(Traversal, unsigned);
@@ -106,6 +108,8 @@ template <typename Kernel>
 VirialFunction selectVirial(Traversal traversal);
 extern template VirialFunction selectVirial<WendlandKernel<2>>(Traversal);
 extern template VirialFunction selectVirial<WendlandKernel<3>>(Traversal);
+extern template VirialFunction selectVirial<WendlandC4Kernel<2>>(Traversal);
+extern template VirialFunction selectVirial<WendlandC4Kernel<3>>(Traversal);
 extern template VirialFunction selectVirial<CubicSplineKernel<2>>(Traversal);
 extern template VirialFunction selectVirial<CubicSplineKernel<3>>(Traversal);
 extern template VirialFunction selectVirial<LucyKernel<2>>(Traversal);

@@ -10,6 +10,8 @@ const char* kernelName(KernelKind kernel) {
   switch (kernel) {
     case KernelKind::Wendland:
       return "wendland";
+    case KernelKind::WendlandC4:
+      return "wendlandc4";
     case KernelKind::Lucy:
       return "lucy";
     case KernelKind::CubicSpline:

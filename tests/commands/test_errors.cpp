@@ -22,7 +22,8 @@ TEST_CASE("bad lines give one exact ERROR line each", "[errors]") {
        "ERROR: pair_style sph: expected H, the smoothing length in m (a positive number), got "
        "'1e400'"},
       {"pair_style sph quintic 0.001",
-       "ERROR: pair_style sph: expected a kernel (cubicspline, wendland or lucy), got 'quintic'"},
+       "ERROR: pair_style sph: expected a kernel (cubicspline, wendland, wendlandc4 or lucy), got "
+       "'quintic'"},
       {"pair_style sph wendland",
        "ERROR: pair_style sph: expected KERNEL H [artVisc ...] [tensCorr ...] [laminarVisc ...] "
        "[heatConduction D], got 1 argument"},

@@ -125,7 +125,8 @@ void compute(Particles& P, Over over, const PairSphParams& pair, const PhysicsCo
 TEST_CASE("every compiled combination of terms, and the generic loop, gives the pair formulas",
           "[physics][pair]") {
   for (int dimension : {2, 3}) {
-    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline, KernelKind::Lucy}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::CubicSpline,
+                              KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
         for (Over over : {Over::List, Over::Clusters}) {
           for (PairLoopPath path : {PairLoopPath::Compiled, PairLoopPath::Generic}) {
@@ -164,7 +165,8 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
     patch.permuteOwned(sort.order());
     sort.build(patch, dimension, 2.2 * kH);
     REQUIRE(sort.identityOrder());
-    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::CubicSpline, KernelKind::Lucy}) {
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::CubicSpline,
+                              KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
         for (Over over : {Over::List, Over::Clusters}) {
           INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms

@@ -43,6 +43,8 @@ TEST_CASE("kernels integrate to one in 2D and 3D", "[kernels]") {
     CHECK(integral(CubicSplineKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(WendlandKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(WendlandKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(WendlandC4Kernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
+    CHECK(integral(WendlandC4Kernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(LucyKernel<2>(h), 2) == Approx(1.0).epsilon(1e-8));
     CHECK(integral(LucyKernel<3>(h), 3) == Approx(1.0).epsilon(1e-8));
   }
@@ -53,6 +55,8 @@ TEST_CASE("kernel gradients match finite differences and vanish at the support",
   checkGradient(CubicSplineKernel<3>(0.01));
   checkGradient(WendlandKernel<2>(0.01));
   checkGradient(WendlandKernel<3>(0.01));
+  checkGradient(WendlandC4Kernel<2>(0.01));
+  checkGradient(WendlandC4Kernel<3>(0.01));
   checkGradient(LucyKernel<2>(0.01));
   checkGradient(LucyKernel<3>(0.01));
 }
@@ -77,4 +81,16 @@ TEST_CASE("the run-time kernel choice gives the same values as the types", "[ker
   CHECK(kernelValue(KernelKind::CubicSpline, 3, 0.1, 0.15) == CubicSplineKernel<3>(0.1).W(0.15));
   CHECK(kernelValue(KernelKind::Lucy, 2, 0.1, 0.15) == LucyKernel<2>(0.1).W(0.15));
   CHECK(kernelValue(KernelKind::Lucy, 3, 0.1, 0.05) == LucyKernel<3>(0.1).W(0.05));
+  CHECK(kernelValue(KernelKind::WendlandC4, 2, 0.1, 0.05) == WendlandC4Kernel<2>(0.1).W(0.05));
+  CHECK(kernelValue(KernelKind::WendlandC4, 3, 0.1, 0.15) == WendlandC4Kernel<3>(0.1).W(0.15));
+}
+
+TEST_CASE("Wendland C4 is Dehnen & Aly's, in the variable u = r/(2h) of its support", "[kernels]") {
+  // Dehnen & Aly (2012) table 1: W = C/H^d (1 - u)^6 (1 + 6u + 35/3 u^2), H = 2h the support,
+  // C = 9/pi in 2D and 495/(32 pi) in 3D.
+  const double h = 0.02, r = 0.013, H = 2 * h, u = r / H;
+  const double shape = std::pow(1 - u, 6) * (1 + 6 * u + 35.0 / 3.0 * u * u);
+  CHECK(WendlandC4Kernel<2>(h).W(r) == Approx(9.0 / std::numbers::pi / (H * H) * shape));
+  CHECK(WendlandC4Kernel<3>(h).W(r) ==
+        Approx(495.0 / (32.0 * std::numbers::pi) / (H * H * H) * shape));
 }

@@ -1,0 +1,8 @@
+// The pair loop for the Wendland C4 kernel in 2D: each compiled combination of terms and the
+// generic loop, over both traversals.
+#include "sph/pair_loop_impl.h"
+
+namespace sph::pair_loop {
+template LoopFunction selectLoop<WendlandC4Kernel<2>>(Traversal, unsigned);
+template VirialFunction selectVirial<WendlandC4Kernel<2>>(Traversal);
+}  // namespace sph::pair_loop
