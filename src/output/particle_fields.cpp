@@ -79,6 +79,7 @@ const std::vector<ParticleFieldInfo> kFields = {
     scalarField<&P::rho>("rho", true),
     scalarField<&P::p>("p", true),
     scalarField<&P::e>("e", true),
+    scalarField<&P::cv>("cv", true, "heat capacity per unit mass, T = e/cv"),
     scalarField<&P::drho>("drho", true),
     scalarField<&P::soundSpeed>("soundSpeed", true, "sound speed"),
     scalarField<&P::soundSpeed>("c", false, "the same as soundSpeed"),

@@ -28,7 +28,7 @@ struct ParticleFieldInfo {
 };
 
 // Every field, in a fixed order: id type mass x y z position vx vy vz velocity fx fy fz force
-// rho p e drho soundSpeed c density q ix iy iz.
+// rho p e cv drho soundSpeed c density q ix iy iz.
 const std::vector<ParticleFieldInfo>& particleFields();
 // The field called `name`, or nullptr.
 const ParticleFieldInfo* findParticleField(std::string_view name);

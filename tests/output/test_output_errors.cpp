@@ -14,11 +14,11 @@ struct BadLine {
 };
 
 const char* kVtuFields =
-    "a field (id type mass x y z position vx vy vz velocity fx fy fz force rho p e drho "
+    "a field (id type mass x y z position vx vy vz velocity fx fy fz force rho p e cv drho "
     "soundSpeed c density q ix iy iz xs ys zs xu yu zu) or c_ID";
 const char* kScalarFields =
-    "a field (id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density q ix iy iz "
-    "xs ys zs xu yu zu) or c_ID";
+    "a field (id type mass x y z vx vy vz fx fy fz rho p e cv drho soundSpeed c density q ix iy "
+    "iz xs ys zs xu yu zu) or c_ID";
 }  // namespace
 
 TEST_CASE("output commands give one exact ERROR line each", "[output]") {

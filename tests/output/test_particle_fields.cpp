@@ -30,6 +30,7 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
       {"density", {1, [](Particles& P, int) -> double& { return P.rho[1]; }}},
       {"p", {1, [](Particles& P, int) -> double& { return P.p[1]; }}},
       {"e", {1, [](Particles& P, int) -> double& { return P.e[1]; }}},
+      {"cv", {1, [](Particles& P, int) -> double& { return P.cv[1]; }}},
       {"drho", {1, [](Particles& P, int) -> double& { return P.drho[1]; }}},
       {"soundSpeed", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
       {"c", {1, [](Particles& P, int) -> double& { return P.soundSpeed[1]; }}},
@@ -82,9 +83,9 @@ TEST_CASE("every particle field reads and writes the member it names", "[output]
     if (f.canonical) canonical.insert(std::string(f.name));
   }
   CHECK(canonical == std::set<std::string>{"id", "type", "mass", "position", "velocity", "force",
-                                           "rho", "p", "e", "drho", "soundSpeed"});
+                                           "rho", "p", "e", "cv", "drho", "soundSpeed"});
   CHECK(scalarParticleFieldNames() ==
-        "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed c density q ix iy iz");
+        "id type mass x y z vx vy vz fx fy fz rho p e cv drho soundSpeed c density q ix iy iz");
 }
 
 TEST_CASE("outputValues interleaves components of the owned particles only", "[output]") {
@@ -120,7 +121,8 @@ TEST_CASE("help texts list every particle field, from the one list", "[output][r
   CHECK(
       particleFieldHelp(false, 0, 1000)
           .rfind(
-              "id type mass x y z vx vy vz fx fy fz rho p e drho soundSpeed (sound speed), c (the "
+              "id type mass x y z vx vy vz fx fy fz rho p e cv (heat capacity per unit mass, T = "
+              "e/cv), drho soundSpeed (sound speed), c (the "
               "same as soundSpeed), density (LIGGGHTS's name for rho), q (LIGGGHTS's name for p), "
               "ix iy iz (image counts: ",
               0) == 0);
