@@ -163,6 +163,7 @@ void Runner::step(RunContext& context, bool output) {
   for (Fix* fix : fixes_) {
     agreeOnFailure(comm, [&] { fix->initialIntegrate(context); });
   }
+  for (Fix* fix : fixes_) fix->postIntegrate(context);
   const double timeBefore = system_.time;
   system_.time += system_.dt;
   ++system_.step;
@@ -174,7 +175,8 @@ void Runner::step(RunContext& context, bool output) {
                     "value with dt = {:.6g} s",
                     system_.step, timeBefore, system_.dt));
   }
-  // Positions change only in initialIntegrate: check them before they are binned.
+  // Positions change only in initialIntegrate and postIntegrate: check them before they are
+  // binned.
   agreeOnFailure(comm, [&] { checkFinite(system_, config_.evolveEnergy); });
   bool lost = false;
   agreeOnFailure(comm, [&] {

@@ -13,8 +13,8 @@ class BinaryReader;
 
 // A fix: something done to a group of particles at fixed points of every step, in the order
 // of LAMMPS's Verlet loop:
-//   initialIntegrate → (neighbours) → updateDensity → preForce → pair forces → postForce →
-//   finalIntegrate → endOfStep
+//   initialIntegrate → postIntegrate → (neighbours) → updateDensity → preForce → pair forces →
+//   postForce → finalIntegrate → endOfStep
 // Each fix holds its own typed parameters; commands/fix_*.cpp build it from the words.
 class Fix {
  public:
@@ -34,6 +34,7 @@ class Fix {
   virtual void contribute(PhysicsConfig&) const {}
   virtual void setup(RunContext&) {}  // once at the start of each run, after the first forces
   virtual void initialIntegrate(RunContext&) {}
+  virtual void postIntegrate(RunContext&) {}  // after every fix's initialIntegrate: walls
   virtual void updateDensity(RunContext&) {}  // summation, Shepard: before the EOS
   virtual void preForce(RunContext&) {}       // equations of state
   virtual void postForce(RunContext&) {}

@@ -77,6 +77,7 @@ void checkTable(const std::vector<Case>& table) {
 }
 
 const std::string k2d = "dimension 2\n";
+const std::string kFixed = "boundary f f f\n";
 }  // namespace
 
 TEST_CASE("fix and its styles give one exact ERROR line each and change nothing", "[fixes]") {
@@ -218,6 +219,31 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
        "fix gravity: expected a direction X Y Z that is not zero, got '0'"},
       {k2d, "fix a all gravity 9.81 vector 0 -1 1",
        "fix gravity: expected Z = 0 in a 2D scene, got '1'"},
+      // wall/reflect
+      {"", "fix a all wall/reflect",
+       "fix wall/reflect: expected FACE ARG [FACE ARG ...] [units lattice|box] after "
+       "wall/reflect, got 0 arguments"},
+      {kFixed, "fix a all wall/reflect left 0",
+       "fix wall/reflect: expected a face (xlo, xhi, ylo, yhi, zlo or zhi) or units, got 'left'"},
+      {"", "fix a all wall/reflect xlo 0 units box",
+       "fix wall/reflect: the box is periodic in x: a wall there would cut it"},
+      {kFixed, "fix a all wall/reflect xlo 0 xlo 1 units box", "fix wall/reflect: xlo given twice"},
+      {kFixed, "fix a all wall/reflect xlo v_w",
+       "fix wall/reflect: a wall that moves with a variable is not supported; give EDGE or a "
+       "number"},
+      {kFixed, "fix a all wall/reflect xlo zero units box",
+       "fix wall/reflect: expected EDGE or a position after xlo, got 'zero'"},
+      {kFixed, "fix a all wall/reflect xlo 1 xhi 0.5 units box",
+       "fix wall/reflect: the xhi wall (0.5 m) must be above the xlo wall (1 m)"},
+      {kFixed, "fix a all wall/reflect xlo 1",
+       "fix wall/reflect: expected a lattice for units lattice (the default): define one with "
+       "the lattice command first, or add units box"},
+      {kFixed, "fix a all wall/reflect xlo EDGE",
+       "fix wall/reflect: no simulation box yet; use create_box or read_data first"},
+      {kFixed, "fix a all wall/reflect units box",
+       "fix wall/reflect: expected at least one FACE ARG before units"},
+      {k2d + "boundary f f p\n", "fix a all wall/reflect zlo 0 units box",
+       "fix wall/reflect: expected a face in x or y in a 2D scene, got 'zlo'"},
       // wall/sph
       {"", "fix a all wall/sph xplane 0 1 0.001",
        "fix wall/sph: expected xplane|yplane|zplane LO|NULL HI|NULL R0 D after wall/sph, got 4 "

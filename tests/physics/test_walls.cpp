@@ -60,3 +60,32 @@ TEST_CASE("a wall/sph plane pushes each particle within r0 away on its own side"
   CHECK(g[2] == Approx(kMass * repulsion(0.3 * kR0)).epsilon(1e-9));
   CHECK(g[3] == Approx(-kMass * repulsion(0.05 * kR0)).epsilon(1e-12));
 }
+
+TEST_CASE("wall/reflect mirrors a particle that crossed a wall, and only that one",
+          "[physics][walls]") {
+  // Three particles far apart (no pair forces), moving 1 m/s; in one step of 2 ms the first
+  // crosses xlo = 0 by 1 mm and the second xhi = EDGE (10 m) by 1 mm; the third crosses nothing.
+  TestSession t;
+  REQUIRE_FALSE(t.run(
+      "dimension 2\nboundary f f p\nregion box block -10 10 -10 10 -0.5 0.5 units box\n"
+      "create_box 1 box\nmass 1 0.001\n"
+      "create_atoms 1 single 0.001 0 0 units box\ncreate_atoms 1 single 9.999 1 0 units box\n"
+      "create_atoms 1 single 5 2 0 units box\nset type 1 density 1000\n"
+      "pair_style sph wendland 0.01\npair_coeff * *\nfix move all nve/sph\n"
+      "fix keep all wall/reflect xlo 0 xhi EDGE units box\n"
+      "set atom 1 vx -1\nset atom 2 vx 1\nset atom 3 vx -1\ntimestep 0.002\nthermo 0\nrun 1\n"));
+  const Particles& P = t.session().system().particles;
+  std::vector<Vec3> x(3), v(3);
+  for (size_t i = 0; i < P.owned(); ++i) {
+    x[static_cast<size_t>(P.id[i] - 1)] = P.x[i];
+    v[static_cast<size_t>(P.id[i] - 1)] = P.v[i];
+  }
+  CHECK(x[0][0] == Approx(0.001).epsilon(1e-12));
+  CHECK(v[0][0] == 1.0);
+  CHECK(x[1][0] == Approx(9.999).epsilon(1e-12));
+  CHECK(v[1][0] == -1.0);
+  CHECK(x[2][0] == Approx(4.998).epsilon(1e-12));
+  CHECK(v[2][0] == -1.0);
+  CHECK(x[1][1] == 1.0);  // along the wall nothing changes
+  CHECK(t.session().system().fixes.back()->describe() == "wall/reflect xlo 0 m xhi 10 m");
+}
