@@ -10,6 +10,7 @@
 #include "core/communicator.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
+#include "parallel/new_particles.h"
 #include "shell/args.h"
 
 namespace sph::commands {
@@ -146,27 +147,8 @@ void create(Session& session, const Args& args) {
     args.failWith(0, fmt::format("expected at most {} particles in all, got {} more for {:.0f}",
                                  limitText(session.limits.maxParticles), points.size(), total));
   }
-  P.clearGhosts();
-  // Every rank makes the same points in the same order and keeps those of its subdomain, so
-  // that the ids are the same on any number of ranks.
-  std::int64_t id = comm.max(P.maxId());
-  const double mass = s.typeMass[static_cast<size_t>(type)];
-  if (!comm.parallel()) {
-    P.reserve(P.owned() + points.size());
-    for (const Vec3& x : points) P.addOwned(++id, static_cast<int>(type), x, mass, 0.0);
-  } else {
-    std::vector<bool> mine(points.size());
-    size_t count = 0;
-    for (size_t k = 0; k < points.size(); ++k) {
-      mine[k] = s.decomposition.rankOf(points[k], s.box) == comm.rank();
-      count += mine[k];
-    }
-    P.reserve(P.owned() + count);
-    for (size_t k = 0; k < points.size(); ++k) {
-      ++id;
-      if (mine[k]) P.addOwned(id, static_cast<int>(type), points[k], mass, 0.0);
-    }
-  }
+  addNewParticles(P, points, static_cast<int>(type), s.typeMass[static_cast<size_t>(type)],
+                  s.decomposition, s.box, comm);
   session.log().message(fmt::format("Created {} atoms", points.size()));
 }
 }  // namespace
