@@ -88,6 +88,7 @@ std::vector<std::string> failingLines() {
       // wrong counts
       "timestep",
       "timestep 1 2",
+      "reset_timestep -5",
       "run",
       "thermo",
       "neighbor 0.001",

@@ -120,3 +120,23 @@ TEST_CASE("a change between runs makes the next run start afresh", "[run][restar
   runScene(scene, "run 5\nprint hello\nthermo 0\nrun 5\n", &output);
   CHECK(count(output, "continues the last run") == 1);
 }
+
+TEST_CASE("reset_timestep sets the step: the next run counts on from it, afresh", "[run]") {
+  std::string output;
+  const Scene& scene = kScenes[0];
+  runScene(scene, "run 5\nreset_timestep 1000\nrun 5\n", &output);
+  CHECK(count(output, "Setting up run") == 2);
+  CHECK(count(output, "continues the last run") == 0);
+  // The time goes on; the step starts again from 1000.
+  const Snapshot reset = runScene(scene, "run 5\nreset_timestep 1000\nrun 5\n");
+  const Snapshot plain = runScene(scene, "run 10\n");
+  CHECK(reset.time == Approx(plain.time).epsilon(1e-12));
+  TestSession u;
+  System& s = u.session().system();
+  test::makeBox(s, 2, Vec3(0, 0, -1), Vec3(0.02, 0.02, 1), BoundaryKind::Fixed);
+  test::fillLattice(s, Vec3::Zero(), Vec3(0.01, 0.01, 0), 0.001, 1000.0);
+  REQUIRE_FALSE(u.run(std::string(scene.commands) + "thermo 0\nrun 5\nreset_timestep 1000\n"));
+  CHECK(s.step == 1000);
+  REQUIRE_FALSE(u.run("run 5\n"));
+  CHECK(s.step == 1005);
+}
