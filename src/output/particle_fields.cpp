@@ -155,12 +155,16 @@ OutputField computeOutputField(const std::string& computeId) {
   return OutputField{"c_" + computeId, nullptr, computeId};
 }
 
+const std::vector<std::string_view>& coordinateFieldNames() {
+  static const std::vector<std::string_view> names = {"xs", "ys", "zs", "xu", "yu", "zu"};
+  return names;
+}
+
 std::optional<OutputField> coordinateField(std::string_view name) {
-  static constexpr std::string_view kScaled[] = {"xs", "ys", "zs"},
-                                    kUnwrapped[] = {"xu", "yu", "zu"};
+  const auto& names = coordinateFieldNames();  // the scaled ones, then the unwrapped ones
   for (int axis = 0; axis < 3; ++axis) {
     for (const bool scaled : {true, false}) {
-      if (name != (scaled ? kScaled : kUnwrapped)[axis]) continue;
+      if (name != names[static_cast<size_t>(axis + (scaled ? 0 : 3))]) continue;
       OutputField out{std::string(name), findParticleField(std::string_view("xyz").substr(axis, 1)),
                       ""};
       (scaled ? out.scaledAxis : out.unwrappedAxis) = axis;

@@ -57,6 +57,8 @@ struct OutputField {
 
 OutputField particleOutputField(const ParticleFieldInfo& field);
 OutputField computeOutputField(const std::string& computeId);
+// LAMMPS's scaled and unwrapped coordinates that coordinateField takes: xs ys zs xu yu zu.
+const std::vector<std::string_view>& coordinateFieldNames();
 // The scaled coordinate "xs", "ys" or "zs", or the unwrapped one "xu", "yu" or "zu" (LAMMPS's
 // names), or nullopt for another name.
 std::optional<OutputField> coordinateField(std::string_view name);

@@ -34,7 +34,7 @@ void appendFields(bool vectors, std::vector<std::string>& out) {
   for (const ParticleFieldInfo& f : particleFields()) {
     if (f.components == 1 || vectors) out.emplace_back(f.name);
   }
-  for (const char* c : {"xs", "ys", "zs", "xu", "yu", "zu"}) out.emplace_back(c);
+  for (std::string_view c : coordinateFieldNames()) out.emplace_back(c);
 }
 
 std::vector<std::string> regionIds(const System& system) {

@@ -1,8 +1,6 @@
 #include "state/config_journal.h"
 
 #include <algorithm>
-#include <map>
-#include <stdexcept>
 
 namespace sph {
 
