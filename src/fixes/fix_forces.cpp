@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/communicator.h"
+#include "sph/physics_config.h"
 #include "state/run_context.h"
 #include "state/system.h"
 
@@ -11,6 +12,11 @@ namespace sph {
 std::string FixGravity::describe() const {
   // + 0.0 turns -0 into 0 for display.
   return fmt::format("gravity g = ({}, {}, {}) m/s^2", g_.x() + 0.0, g_.y() + 0.0, g_.z() + 0.0);
+}
+
+void FixGravity::contribute(PhysicsConfig& config) const {
+  config.gravity += g_;
+  ++config.gravityFixes;
 }
 
 void FixGravity::postForce(RunContext& context) {

@@ -15,6 +15,8 @@ class FixGravity : public Fix {
   std::string style() const override { return "gravity"; }
   std::string describe() const override;
   void postForce(RunContext& context) override;
+  // Its acceleration, for δ-SPH's hydrostatic correction.
+  void contribute(PhysicsConfig& config) const override;
   // LAMMPS's f_ID of fix gravity: the potential energy -sum m g.x of the group.
   std::optional<double> scalar(const System& system) const override;
   bool scalarIsExtensive() const override { return true; }

@@ -49,11 +49,13 @@ void FixSphDensityKernelSum::updateDensity(RunContext& context) {
 }
 
 std::string FixSphDensityDiffusion::describe() const {
-  return fmt::format("sph/density/diffusion delta = {}", delta_);
+  return fmt::format("sph/density/diffusion delta = {}{}", delta_,
+                     hydrostatic_ ? ", hydrostatic (Fourtakas et al. 2019)" : "");
 }
 
 void FixSphDensityDiffusion::contribute(PhysicsConfig& config) const {
   config.diffusionDelta = delta_;
+  config.diffusionHydrostatic = hydrostatic_;
 }
 
 }  // namespace sph

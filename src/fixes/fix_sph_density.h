@@ -45,14 +45,17 @@ class FixSphDensityKernelSum : public Fix {
 // Antuono et al. 2010), 2 δ h c̄ Σ_b (ρ_a − ρ_b) F(r) m_b/ρ_b added to dρ/dt.
 class FixSphDensityDiffusion : public Fix {
  public:
-  FixSphDensityDiffusion(std::string id, std::string group, std::uint32_t bit, double delta)
-      : Fix(std::move(id), std::move(group), bit), delta_(delta) {}
+  // hydrostatic: less the density difference of a column at rest (Fourtakas et al. 2019).
+  FixSphDensityDiffusion(std::string id, std::string group, std::uint32_t bit, double delta,
+                         bool hydrostatic)
+      : Fix(std::move(id), std::move(group), bit), delta_(delta), hydrostatic_(hydrostatic) {}
   std::string style() const override { return "sph/density/diffusion"; }
   std::string describe() const override;
   void contribute(PhysicsConfig& config) const override;
 
  private:
   double delta_;
+  bool hydrostatic_;
 };
 
 }  // namespace sph

@@ -52,6 +52,12 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
   if (config.diffusionDelta && !config.continuity) {
     fail("fix sph/density/diffusion needs fix sph/density/continuity (it adds to drho/dt)");
   }
+  if (config.diffusionDelta && config.diffusionHydrostatic && config.gravityFixes != 1) {
+    fail(fmt::format(
+        "fix sph/density/diffusion hydrostatic yes takes g from the one fix gravity, but there "
+        "{}",
+        config.gravityFixes == 0 ? "is none" : fmt::format("are {}", config.gravityFixes)));
+  }
   const Particles& P = system.particles;
   for (size_t i = 0; i < P.owned(); ++i) {
     if (!(P.mass[i] > 0.0)) {

@@ -41,6 +41,9 @@ inline constexpr unsigned kCompiledTerms[] = {
     termBits<PressureTerm, ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
     // δ-SPH dam breaks
     termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    // δ-SPH with the hydrostatic correction: tanks and dam breaks
+    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm,
+             HydrostaticDiffusionTerm>,
     // δ-SPH Taylor–Green
     termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
     // shocks (summation density)

@@ -2,6 +2,7 @@
 #include <optional>
 
 #include "parallel/balance_params.h"
+#include "particles/vector_field.h"
 
 namespace sph {
 
@@ -11,6 +12,9 @@ struct PhysicsConfig {
   bool energy = false;                     // fix sph/pressure idealgas: de/dt with AV heating
   bool evolveEnergy = false;               // some pair term gives de/dt (set by the run)
   std::optional<double> diffusionDelta;    // fix sph/density/diffusion δ
+  bool diffusionHydrostatic = false;       // ... hydrostatic yes: Fourtakas et al. (2019)
+  Vec3 gravity = Vec3::Zero();             // the sum of the fixes gravity' accelerations
+  int gravityFixes = 0;                    // how many fixes gravity there are
   bool neighborList = false;               // a fix reads the index list (RunContext::neighbors)
   bool neighborsBeforeForces = false;      // a fix reads neighbours in updateDensity
   std::optional<BalanceSchedule> balance;  // fix balance (several MPI ranks)

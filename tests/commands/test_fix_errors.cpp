@@ -193,13 +193,21 @@ TEST_CASE("fix and its styles give one exact ERROR line each and change nothing"
        "fix sph/density/corr: expected shepard every N after sph/density/corr, got 4 arguments "
        "(unexpected '20')"},
       {"", "fix a all sph/density/diffusion",
-       "fix sph/density/diffusion: expected DELTA after sph/density/diffusion, got 0 arguments"},
+       "fix sph/density/diffusion: expected DELTA [hydrostatic yes|no] after "
+       "sph/density/diffusion, got 0 arguments"},
       {"", "fix a all sph/density/diffusion 0",
        "fix sph/density/diffusion: expected DELTA, the diffusion coefficient (> 0, about 0.1), "
        "got '0'"},
       {"", "fix a all sph/density/diffusion 0.1 0.2",
-       "fix sph/density/diffusion: expected DELTA after sph/density/diffusion, got 2 arguments "
-       "(unexpected '0.2')"},
+       "fix sph/density/diffusion: expected hydrostatic (the only keyword) after DELTA, got "
+       "'0.2'"},
+      {"", "fix a all sph/density/diffusion 0.1 hydrostatic",
+       "fix sph/density/diffusion: expected yes or no after hydrostatic, got nothing"},
+      {"", "fix a all sph/density/diffusion 0.1 hydrostatic 1",
+       "fix sph/density/diffusion: expected yes or no after hydrostatic, got '1'"},
+      {"", "fix a all sph/density/diffusion 0.1 hydrostatic yes no",
+       "fix sph/density/diffusion: expected DELTA [hydrostatic yes|no] after "
+       "sph/density/diffusion, got 4 arguments (unexpected 'no')"},
       // gravity
       {"", "fix a all gravity 9.81",
        "fix gravity: expected MAG vector X Y Z after gravity, got 1 argument"},
@@ -514,6 +522,22 @@ TEST_CASE("run checks the scene before the first step", "[fixes]") {
     checkRunFails(
         t, "fix sph/density/diffusion needs fix sph/density/continuity (it adds to drho/dt)");
     REQUIRE_FALSE(t.run("fix rho all sph/density/continuity\nthermo 0\nrun 1\n"));
+    CHECK(t.session().system().step == 1);
+  }
+  SECTION("the hydrostatic correction without one fix gravity") {
+    TestSession t;
+    REQUIRE_FALSE(t.run(scene(4) + "fix rho all sph/density/continuity\n"
+                                   "fix diff all sph/density/diffusion 0.1 hydrostatic yes\n"));
+    checkRunFails(t,
+                  "fix sph/density/diffusion hydrostatic yes takes g from the one fix gravity, "
+                  "but there is none");
+    REQUIRE_FALSE(
+        t.run("fix g1 all gravity 9.81 vector 0 -1 0\n"
+              "fix g2 all gravity 1 vector 1 0 0\n"));
+    checkRunFails(t,
+                  "fix sph/density/diffusion hydrostatic yes takes g from the one fix gravity, "
+                  "but there are 2");
+    REQUIRE_FALSE(t.run("unfix g2\nthermo 0\nrun 1\n"));
     CHECK(t.session().system().step == 1);
   }
   SECTION("a periodic box smaller than twice the cutoff meets several images, as in LAMMPS") {

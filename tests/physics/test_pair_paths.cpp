@@ -23,7 +23,9 @@ constexpr unsigned kArtVisc = termBits<ArtificialViscosityTerm>,
                    kLaminar = termBits<LaminarViscosityTerm>,
                    kContinuity = termBits<ContinuityTerm>, kEnergy = termBits<EnergyTerm>,
                    kDiffusion = termBits<DensityDiffusionTerm>,
-                   kHeat = termBits<HeatConductionTerm>;
+                   kHeat = termBits<HeatConductionTerm>,
+                   kHydrostatic = termBits<HydrostaticDiffusionTerm>;
+const Vec3 kGravity(0.3, -9.81, 0.7);  // z is dropped in 2D
 
 // The scene's settings for a combination of Term bits.
 void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsConfig& config) {
@@ -38,7 +40,10 @@ void configure(unsigned terms, KernelKind kernel, PairSphParams& pair, PhysicsCo
   config = PhysicsConfig{};
   config.continuity = terms & kContinuity;
   config.energy = terms & kEnergy;
-  if (terms & kDiffusion) config.diffusionDelta = kDelta;
+  if (terms & (kDiffusion | kHydrostatic)) config.diffusionDelta = kDelta;
+  config.diffusionHydrostatic = terms & kHydrostatic;
+  config.gravity = kGravity;
+  config.gravityFixes = 1;
 }
 
 // Two particles within 2h, approaching, b with a negative pressure (tensCorr acts on it).
@@ -81,7 +86,12 @@ Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimen
   }
   double drho = (terms & kContinuity) ? mb * F * vr : 0.0;
   if (terms & kDiffusion) drho += 2 * kDelta * kH * 21.0 * (ra - rb) * F * mb / rb;
-  if (!(terms & (kContinuity | kDiffusion))) drho = kSentinel;
+  if (terms & kHydrostatic) {
+    // Fourtakas et al. (2019): less the column's rho_a - rho_b, rhobar g.x_ab / cbar^2.
+    const double cbar = 0.5 * (20.0 + 22.0), rhobar = 0.5 * (ra + rb);
+    drho -= 2 * kDelta * kH * 21.0 * rhobar * kGravity.dot(xab) / (cbar * cbar) * F * mb / rb;
+  }
+  if (!(terms & (kContinuity | kDiffusion | kHydrostatic))) drho = kSentinel;
   double de = terms & kEnergy ? mb * (P.p[0] / (ra * ra) + 0.5 * Pi) * F * vr : 0.0;
   if (terms & kHeat) {
     // LAMMPS: desph_a = 2 m_a m_b/(m_a + m_b) (rho_a + rho_b)/(rho_a rho_b) D (E_a - E_b) wfd.
@@ -196,7 +206,8 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
           CHECK(worstRho < 1e-13);
           CHECK(worstE < 1e-13);
           // A rate the scene's terms do not give is left as it was, on either path.
-          if (!(terms & (kContinuity | kDiffusion))) CHECK(generic.drho[0] == kSentinel);
+          if (!(terms & (kContinuity | kDiffusion | kHydrostatic)))
+            CHECK(generic.drho[0] == kSentinel);
           if (!(terms & (kEnergy | kHeat))) CHECK(generic.de[0] == kSentinel);
         }
       }

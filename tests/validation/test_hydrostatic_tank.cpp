@@ -8,6 +8,12 @@
 //   the second half), 2.45e-18 at 100 t_ref; density 0.99922 .. 1.0121 rho0; no particle lost.
 //   (N = 40: 0.58 % and 0.12 %; with h = 1.3 dx the kernel's lattice sum makes it ~4 %, with
 //   the water started at rho0 a frozen row-to-row zigzag ~9 %.)
+// With delta-SPH (delta = 0.1), N = 20, 10 t_ref: Molteni & Colagrossi's form diffuses the
+// column's own density gradient, the water sinks by 0.45 dx at the bottom and the error is
+// 7.8 % (8.3 % against the Tait column); with the hydrostatic correction (Fourtakas et al.
+// 2019) 0.64 % and 0.31 %, the bottom within 0.001 dx. From a uniform start at h = 1.3 dx,
+// as LAMMPS scenes are written, the error against the Tait column is 4.6 % without diffusion
+// and 0.81 % with the corrected one.
 // The bounds add 15 % to these; a broken wall, gradient or EOS misses them by far.
 #include <fmt/format.h>
 
@@ -34,10 +40,15 @@ struct Tank {
   std::int64_t lost = 0;
 };
 
-// Runs hydrostatic.sph at N for TEND t_ref and measures as the checker does.
-Tank runTank(int n, double tend) {
+// Runs hydrostatic.sph at N for TEND t_ref, with the diffusion, start and h/dx given, and
+// measures as the checker does.
+Tank runTank(int n, double tend, const std::string& diffusion = "none",
+             const std::string& start = "hydrostatic", double hdx = 2.0) {
   ValidationRun run("hydrostatic",
-                    fmt::format("variable N index {}\nvariable tend index {}\n", n, tend));
+                    fmt::format("variable N index {}\nvariable tend index {}\n"
+                                "variable diffusion index {}\nvariable start index {}\n"
+                                "variable hdx index {}\n",
+                                n, tend, diffusion, start, hdx));
   const std::string& out = run.out();
   INFO(run.error().value_or(""));
   REQUIRE_FALSE(run.error());
@@ -61,7 +72,7 @@ Tank runTank(int n, double tend) {
 
   const System& s = run.system();
   const Particles& P = s.particles;
-  const double dx = H / n, h = 2.0 * dx;
+  const double dx = H / n, h = hdx * dx;
   const double c0 = 10 * std::sqrt(g * H), B = c0 * c0 * rho0 / 7;
   double waterMass = 0;
   for (size_t i = 0; i < P.owned(); ++i) {
@@ -124,4 +135,32 @@ TEST_CASE("Hydrostatic tank for 100 t_ref at N = 10: KE floor, no loss, density,
   CHECK(tank.rhoMax < 1.0125);
   CHECK(tank.error < 0.0087);
   CHECK(tank.errorExact < 0.0056);
+}
+
+TEST_CASE("Hydrostatic tank with delta-SPH: the hydrostatic correction keeps the column at rest",
+          "[validation][hydrostatic]") {
+  const Tank molteni = runTank(20, 10, "molteni");
+  const Tank fourtakas = runTank(20, 10, "fourtakas");
+  INFO("Molteni: error " << molteni.error << ", against the Tait column " << molteni.errorExact
+                         << "; Fourtakas: " << fourtakas.error << ", " << fourtakas.errorExact);
+  CHECK(molteni.lost == 0);
+  CHECK(fourtakas.lost == 0);
+  // The uncorrected term moves the column: what the correction is for.
+  CHECK(molteni.errorExact > 0.05);
+  CHECK(fourtakas.error < 0.0074);
+  CHECK(fourtakas.errorExact < 0.0036);
+  CHECK(fourtakas.rhoMin > 0.994);
+}
+
+TEST_CASE("Hydrostatic tank from a uniform start at h = 1.3 dx settles with corrected delta-SPH",
+          "[validation][hydrostatic]") {
+  const Tank none = runTank(20, 10, "none", "uniform", 1.3);
+  const Tank fourtakas = runTank(20, 10, "fourtakas", "uniform", 1.3);
+  INFO("without diffusion: error " << none.error << ", against the Tait column " << none.errorExact
+                                   << "; Fourtakas: " << fourtakas.error << ", "
+                                   << fourtakas.errorExact);
+  CHECK(none.errorExact > 0.03);
+  CHECK(fourtakas.errorExact < 0.0094);
+  CHECK(fourtakas.error < 0.028);
+  CHECK(fourtakas.lost == 0);
 }

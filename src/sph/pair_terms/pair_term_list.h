@@ -10,6 +10,7 @@
 #include "sph/pair_terms/density_diffusion.h"
 #include "sph/pair_terms/energy_equation.h"
 #include "sph/pair_terms/heat_conduction.h"
+#include "sph/pair_terms/hydrostatic_diffusion.h"
 #include "sph/pair_terms/laminar_viscosity.h"
 #include "sph/pair_terms/pair_term.h"
 #include "sph/pair_terms/pressure.h"
@@ -58,7 +59,7 @@ struct TermList {
 using PairTermTypes =
     TermList<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, LaminarViscosityTerm,
              ContinuityTerm, EnergyTerm, DensityDiffusionTerm, HeatConductionTerm,
-             LocalArtificialViscosityTerm, LammpsLaminarViscosityTerm>;
+             LocalArtificialViscosityTerm, LammpsLaminarViscosityTerm, HydrostaticDiffusionTerm>;
 
 // The combination of the given terms.
 template <typename... Terms>
