@@ -35,7 +35,10 @@ per particle (used as c_ID in dumps and by compute reduce), evaluated when it is
 Arguments:
   ID      a new compute ID (letters, digits and _)
   GROUP   an existing group: the particles it covers (per-particle values are 0 outside)
-  STYLE   reduce, sph/rho/atom, sph/p/atom or sph/integrity/atom
+  STYLE   one of the compute styles listed below
+
+As LAMMPS's compute. Styles that LAMMPS also has (reduce, ke, ke/atom, and its SPH
+package's sph/rho/atom, sph/e/atom and sph/t/atom) take LAMMPS's words and give its values.
 
 Examples:
   compute rmax all reduce max rho

@@ -29,6 +29,8 @@ covers enough neighbours.
 
 No arguments.
 
+sph's own: LAMMPS's SPH package has no such compute.
+
 Example:
   compute integ all sph/integrity/atom
   dump movie all vtu 100 out/f_*.vtu c_integ)help",

@@ -21,6 +21,9 @@ state evaluation, for dumps (c_ID) and compute reduce.
 
 No arguments.
 
+sph's own: LAMMPS's SPH package has sph/rho/atom, sph/e/atom and sph/t/atom (also
+in sph) but no pressure compute.
+
 Example:
   compute pp all sph/p/atom
   compute pmean fluid reduce ave c_pp)help",

@@ -61,6 +61,8 @@ Arguments:
   FIELD     a one-component particle field: p (default), rho, vx, vy, vz, e, ...
   units     box or lattice
 
+sph's own: LAMMPS's SPH package has no interpolating probe.
+
 Examples:
   compute gauge fluid sph/probe 0.3219 0.012 0 units box
   compute speed fluid sph/probe 10 20 0 vx

@@ -37,6 +37,8 @@ Entry dimensionEntry() {
 z = 0: lattices sq, sq2 and hex, kernels with the 2D normalisation, and a periodic z boundary.
 It must come before create_box or read_data, and before the lattice command.
 
+As LAMMPS's dimension (default 3, before the box is made).
+
 Example:
   dimension 2)help",
           run};

@@ -24,6 +24,8 @@ Entry echoEntry() {
       R"help(Chooses where each input line is echoed as it is read: nowhere, on the screen, in the
 log file (the default) or both. Same as the -echo command-line flag.
 
+As LAMMPS's echo, whose default is log too.
+
 Example:
   echo screen)help",
       run};

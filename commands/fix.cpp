@@ -35,6 +35,9 @@ control). `help fix STYLE` explains a style. Fixes act in the order they were gi
 that density updates always come before equations of state. Giving an existing ID again
 replaces that fix (it must be of the same style); `unfix ID` removes it.
 
+As LAMMPS's fix. The fixed place of density updates and equations of state is sph's own:
+LAMMPS's SPH package computes both inside its pair styles, not in fixes.
+
 Example:
   fix integrate all nve/sph
   fix eos all sph/pressure Tait 2.2e5 1000 7)help",

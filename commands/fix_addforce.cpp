@@ -24,6 +24,9 @@ Entry fixAddforceEntry() {
 a force per unit mass, such as a body force driving a channel flow, use fix gravity). In a 2D
 scene FZ is 0.
 
+LAMMPS's addforce also takes v_ variables for FX FY FZ and the keywords every,
+region and energy; sph takes numbers only and refuses the rest with an error.
+
 Example:
   fix push all addforce 1e-6 0 0)help",
           run};

@@ -27,6 +27,9 @@ state, min(h / max(c + |v|), sqrt(h / max|a|), 0.125 h^2/nu) (the conditions of 
 CFL = 1). Above FRACTION of the limit it warns once, naming the particle and the condition;
 above the limit itself it stops the run with an error.
 
+sph's own: LAMMPS has no guard of the SPH time step (its fix dt/reset, also in sph,
+limits the distance moved per step).
+
 Example:
   fix guard all check/timestep/sph 100 0.5)help",
           run};

@@ -31,6 +31,9 @@ with c the larger of the particle's sound speed and artVisc's CAB (Monaghan 1992
 force condition, the viscous condition of Morris et al. (1997) when laminarVisc is on and
 the conduction condition when heatConduction is on; capped at DTMAX. CFL = 0.2 to 0.3 is usual.
 
+sph's own: LAMMPS's SPH package has no adaptive step; its fix dt/reset (also in sph)
+limits the distance a particle moves per step instead.
+
 Example:
   fix adapt all dt/sph 0.25 max 1e-4)help",
           run};

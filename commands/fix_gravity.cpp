@@ -30,6 +30,9 @@ Entry fixGravityEntry() {
           R"help(Adds m g to the force on every particle of the group, with g of magnitude MAG
 (m/s^2) along the direction (X, Y, Z), which is normalised.
 
+LAMMPS's gravity also has the styles chute, spherical and gradient and takes v_
+variables; sph has the vector style with numbers only. MAG is an acceleration in both.
+
 Example:
   fix gravity all gravity 9.81 vector 0 -1 0)help",
           run};

@@ -20,6 +20,8 @@ Entry fixNveSphStationaryEntry() {
 scheme as nve/sph, so they build up pressure and keep fluid out, but their positions and
 velocities stay as they are.
 
+LAMMPS's SPH package spells this fix sph/stationary, which sph accepts too.
+
 Example:
   fix walls boundary nve/sph/stationary)help",
           run};

@@ -53,6 +53,8 @@ Keywords:
   screen no    not on the screen (the log still gets it)
   title T      the first line of the file (default "# Fix print output for fix ID")
 
+As LAMMPS's fix print (same keywords and default title).
+
 Example:
   variable T equal time*sqrt(2*9.81/0.05715)
   fix front all print 100 '$(v_T) $(bound(fluid,xmax))' file out/front.txt screen no)help",

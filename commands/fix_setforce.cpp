@@ -40,6 +40,9 @@ Entry fixSetforceEntry() {
 pair forces and earlier fixes; NULL leaves a component alone. With 0 0 0 and an integrator,
 particles keep their velocity. In a 2D scene FZ is 0 or NULL.
 
+LAMMPS's setforce also takes v_ variables and the region keyword; sph takes
+numbers and NULL only and refuses the rest with an error.
+
 Example:
   fix hold piston setforce 0 NULL 0)help",
           run};

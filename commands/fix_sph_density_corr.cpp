@@ -26,6 +26,9 @@ Entry fixSphDensityCorrEntry() {
 (zeroth-order) interpolation rho_a = sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab, which removes
 the high-frequency noise the continuity equation accumulates (Colagrossi & Landrini 2003).
 
+As LIGGGHTS's fix of the same name (shepard is its only style too). LAMMPS's SPH
+package has no density filter.
+
 Example:
   fix filter all sph/density/corr shepard every 30)help",
           run};

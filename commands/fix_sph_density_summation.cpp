@@ -29,6 +29,10 @@ Entry fixSphDensitySummationEntry() {
 particles every N steps (default 1), before the equations of state. Exact for any mass
 ratio, but a free surface shows the missing neighbours as a lower density.
 
+LIGGGHTS's fix of the same name sums every step and takes no every. LAMMPS computes
+a summation density with pair_style sph/rhosum N (its quadric kernel), which sph also runs;
+this fix uses the pair style's own kernel.
+
 Example:
   fix density all sph/density/summation every 1)help",
           run};

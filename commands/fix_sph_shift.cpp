@@ -45,6 +45,8 @@ surface treatment is done. D grows with dt, so A depends on the time step: Skill
 use A = 1 .. 6 with dt near the CFL limit; Lind et al.'s D = 0.5 h^2 is A = 0.5 h / (U dt)
 (50 at dt = 0.01 h/U). share/validation/taylor_green (c0 = 10 U, dt = 0.01 h/U) uses A = 25.
 
+sph's own: neither LAMMPS's nor LIGGGHTS's SPH has particle shifting.
+
 Example:
   fix shift all sph/shift 25 max 0.2)help",
           run};

@@ -75,6 +75,9 @@ name, prints that command's or style's usage, every argument and keyword, and an
 `help pair_style sph` names the style of a given command when a name is ambiguous. TAB
 completes the names in the interactive shell.
 
+LAMMPS has no help command: its documentation is a separate manual. Here the
+reference is built in (sph -h NAME, and sph -h markdown writes all of it).
+
 Examples:
   help
   help pair_style

@@ -23,6 +23,8 @@ Entry includeEntry() {
 the next line. Includes may nest up to 32 deep (deeper is an error, as a file that includes
 itself would be). An error inside FILE names FILE and its line.
 
+As LAMMPS's include.
+
 Example:
   include settings.sph)help",
       run};

@@ -129,6 +129,9 @@ would take: kernel, dimension, over cluster pairs (without the pairs of types th
 pair_coeff leaves out), and whether the scene's terms have a compiled loop of their own or
 take the slower generic one.
 
+LAMMPS's info takes other categories (computes, dumps, groups, regions,
+communication, ...); sph takes these five and refuses the others with an error.
+
 Examples:
   info
   info pairs variables)help",

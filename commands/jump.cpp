@@ -25,6 +25,8 @@ start), skipping lines until `label LABEL` when LABEL is given. Together with `n
 makes loops; when `next` runs out of values the following jump is skipped and the loop ends.
 SELF also works for a script piped to stdin, since sph keeps the lines it has read.
 
+As LAMMPS's jump, except that LAMMPS cannot jump SELF in a script read from stdin.
+
 Examples:
   jump SELF loop
   jump in.part2)help",

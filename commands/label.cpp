@@ -19,6 +19,8 @@ Entry labelEntry() {
       R"help(Marks a line that `jump FILE ID` or `jump SELF ID` continues from. Executing a label
 does nothing.
 
+As LAMMPS's label.
+
 Example (a loop over three values):
   variable a index 1 2 3
   label loop

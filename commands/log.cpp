@@ -29,6 +29,8 @@ Entry logEntry() {
 appending with `append`. `log none` stops logging. The default log is log.sph (see the -log
 command-line flag).
 
+As LAMMPS's log, whose default file is log.lammps.
+
 Example:
   log log.dambreak append)help",
       run};

@@ -33,6 +33,9 @@ Entry massEntry() {
 of types (2*3, *2, 2*). It applies to the particles that exist now and to those create_atoms
 makes later. A mass that gives a chosen density: set type 1 mass auto RHO0.
 
+As LAMMPS's mass (LAMMPS's SPH package sets a mass per type this way too). `mass auto`
+belongs to set, not to mass.
+
 Examples:
   mass 1 1e-6
   mass * 2.5e-7)help",

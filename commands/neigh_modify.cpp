@@ -30,6 +30,9 @@ Entry neighModifyEntry() {
 M steps since the last build (default 0); with check yes (default) they are rebuilt only
 when some particle has moved more than half the skin, with check no always when considered.
 
+LAMMPS's defaults are the same. Its other keywords (one, page, exclude, binsize,
+include, once, cluster) size or filter its own lists and are refused here with an error.
+
 Example:
   neigh_modify every 1 delay 0 check yes)help",
           run};

@@ -36,6 +36,8 @@ Entry nextEntry() {
           R"help(Moves each named index or loop variable to its next value. When any of them has no
 more values, all of them are deleted and the next `jump` is skipped, which ends a loop.
 
+As LAMMPS's next.
+
 Example:
   variable i loop 3
   label again

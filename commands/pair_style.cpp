@@ -25,6 +25,11 @@ Entry pairStyleEntry() {
 explains a style's arguments. A new pair_style replaces the previous one. The pair style
 `sph` is the SPH force and density engine.
 
+LAMMPS's SPH styles (sph/taitwater, sph/taitwater/morris, sph/idealgas, sph/lj, sph/rhosum,
+sph/heatconduction, alone or in hybrid/overlay) run with LAMMPS's pair_coeff words and
+equations. `sph` is the style of earlier LIGGGHTS releases, with the same words; LIGGGHTS's
+later sph/artVisc/tensCorr, whose artVisc takes no sound speed, is not read.
+
 Example:
   pair_style sph wendland 0.001 artVisc 1e-4 0 1484. 1e-8)help",
           run};

@@ -79,6 +79,8 @@ Keywords:
   append F     also append TEXT to file F
   screen no    not on the screen (the log still gets it)
 
+As LAMMPS's print, without universe (one sph run is one world).
+
 Examples:
   print "step $(step): rho max = $(reduce(max,all,rho):%.6g)"
   print "${name} done" append results.txt screen no)help",

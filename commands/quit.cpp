@@ -21,6 +21,8 @@ void run(Session&, const Args& args) {
 constexpr const char* kHelp = R"help(Ends sph at once with exit status STATUS (default 0); the log
 is flushed and closed. `quit` and `exit` are the same command.
 
+LAMMPS has quit [STATUS] and no exit; sph accepts both spellings.
+
 Examples:
   quit
   if "v_err > 0.01" then "quit 2")help";

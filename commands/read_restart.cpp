@@ -94,6 +94,11 @@ reads the newest of a `restart 1000 out/state.*.restart` series.
 A file that is not an sph restart file, is of another format version, is truncated or fails
 its checksum is refused with an error, and the state stays as it was.
 
+LAMMPS's restart files cannot be read, nor sph's by LAMMPS. LAMMPS's files keep
+the particles, box, groups and pair coefficients but not the fixes, computes and dumps, which
+its scripts define again after read_restart; sph keeps them, so define them again only to
+change them (a fix defined again with its ID and style replaces it, as in LAMMPS).
+
 Example:
   read_restart state.restart
   run 5000)help",

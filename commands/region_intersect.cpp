@@ -24,6 +24,9 @@ side. It holds the regions as they are now: redefining one later does not change
 `units` is accepted and has no effect. For fix wall/region/sph its surfaces are the parts
 of the members' surfaces inside all the other members.
 
+As LAMMPS's region intersect; LAMMPS's move, rotate and open keywords are refused
+with an error.
+
 Example:
   region channel intersect 2 box notpost)help",
           run};

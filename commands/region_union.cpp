@@ -24,6 +24,9 @@ The union holds the regions as they are now: redefining one later does not chang
 `units` is accepted and has no effect (the members have their own). For fix
 wall/region/sph its surfaces are the members' surfaces not buried in another member.
 
+As LAMMPS's region union; LAMMPS's move, rotate and open keywords are refused with
+an error.
+
 Example:
   region walls union 3 left right floor)help",
           run};

@@ -47,6 +47,10 @@ of N, after that step's thermo and dump output:
 Each file is written under a temporary name and renamed into place. read_restart reads one
 back (with '*', the newest). The setting is part of the state that restart files keep.
 
+In LAMMPS, FILE without '*' gets the step appended (FILE.1000, FILE.2000, ...);
+sph writes FILE itself each time, so write FILE.* to keep a series. LAMMPS's fileper and
+nfile keywords are refused with an error.
+
 Example:
   restart 1000 out/state.*.restart)help",
       run};

@@ -48,6 +48,9 @@ Entry shellEntry() {
       R"help(Runs CMD with /bin/sh and waits for it; a non-zero exit status is a warning. `shell cd
 DIR` changes sph's own working directory. Refused when sph was started with -safe.
 
+LAMMPS's shell runs cd, mkdir, mv, rm, rmdir and putenv itself and other commands
+through the system's shell; sph runs all but cd through /bin/sh, where putenv does not exist.
+
 Examples:
   shell mkdir -p out
   shell cd out)help",

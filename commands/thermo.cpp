@@ -29,6 +29,8 @@ Arguments:
   N   the steps between lines, an integer >= 0; 0 (the default) prints only the first and
       the last step
 
+As LAMMPS's thermo (default 0 there too).
+
 Example:
   thermo 100)help",
           run};

@@ -58,6 +58,8 @@ another compute cannot be removed: change or remove that user first.
 Arguments:
   ID   a compute ID given to `compute`
 
+As LAMMPS's uncompute.
+
 Example:
   uncompute rmax)help",
           run};

@@ -29,6 +29,8 @@ the .pvd collection of a vtu dump included).
 Arguments:
   ID   a dump ID given to `dump`
 
+As LAMMPS's undump.
+
 Example:
   undump movie)help",
           run};

@@ -26,6 +26,8 @@ Entry unfixEntry() {
           "unfix ID",
           R"help(Removes the fix with this ID; the others keep their order.
 
+As LAMMPS's unfix.
+
 Example:
   unfix gravity)help",
           run};

@@ -44,6 +44,9 @@ The file is binary (little-endian), versioned, with a checksum; it is written un
 temporary name and renamed, so FILE is never half written. See also restart N FILE, which
 writes one every N steps of a run.
 
+LAMMPS's fileper and nfile keywords are refused with an error. LAMMPS's restart
+files keep less (no fixes, computes or dumps; see read_restart) and are not read by sph.
+
 Example:
   write_restart state.restart)help",
       run};

@@ -61,3 +61,14 @@ TEST_CASE("reference: every entry has a heading, its usage and help, and a conte
   CHECK(sph::markdownAnchor("pair_style sph/taitwater/morris") == "pair_style-sphtaitwatermorris");
   CHECK(sph::markdownAnchor("Pair styles") == "pair-styles");
 }
+
+TEST_CASE("reference: every entry has an example and says how LAMMPS or LIGGGHTS differ",
+          "[reference]") {
+  for (const auto& e : sph::commandRegistry().all()) {
+    INFO(e.name);
+    CHECK(e.help.find("Example") != std::string::npos);
+    // "As LAMMPS's ...", "sph's own: LAMMPS has no ...", or what they spell differently.
+    CHECK((e.help.find("LAMMPS") != std::string::npos ||
+           e.help.find("LIGGGHTS") != std::string::npos));
+  }
+}

@@ -349,6 +349,25 @@ TEST_CASE("interactive: TAB completes variable names after v_", "[interactive]")
   CHECK(t.countLines("6") == 1);
 }
 
+TEST_CASE("interactive: TAB completes variable names after ${ and closes the brace",
+          "[interactive]") {
+  TempDir dir;
+  TmuxSph t(dir);
+  REQUIRE(t.waitForPrompt(1));
+  REQUIRE(t.command("variable depth equal 7"));
+  t.type("print ${de");
+  REQUIRE(t.waitFor([](const auto& l) { return TmuxSph::lastIn(l) == "sph> print ${de"; }));
+  t.press("Tab");
+  const bool completed = t.waitFor(
+      [](const auto& l) { return TmuxSph::lastIn(l).rfind("sph> print ${depth}", 0) == 0; });
+  SCREEN_INFO(t);
+  CHECK(completed);
+  const size_t prompts = TmuxSph::promptsIn(t.lines());
+  t.press("Enter");
+  REQUIRE(t.waitForPrompt(prompts + 1));
+  CHECK(t.countLines("7") == 1);
+}
+
 TEST_CASE("interactive: an error prints with a caret, the prompt returns, state is untouched",
           "[interactive]") {
   TempDir dir;
