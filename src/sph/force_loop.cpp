@@ -51,7 +51,9 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
                 double deltaP, PairArrays& arrays, PairLoopPath path, double* virial) {
   const PairTermSource source{pair, config, dimension, deltaP};
   const unsigned terms = PairTermTypes::active(source);
-  const bool generic = path == PairLoopPath::Generic || !isCompiled(terms);
+  // Runs take the cluster pairs; the index list, which only tests and checks take, has the
+  // generic loop alone, which halves the loops the build compiles.
+  const bool generic = path == PairLoopPath::Generic || !ranges || !isCompiled(pair.kernel, terms);
   LoopData data{arrays, list, ranges, P, Reactions{}, terms, source};
   // The generic loop, and the virial's pass with its terms, read every array (R = 0 where
   // tensCorr is off).
@@ -121,8 +123,9 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
   const bool pressure = terms & PairTermTypes::bit<PressureTerm>();
   if (names.empty()) names = pressure ? "pressure only" : "nothing";
   if (!pressure) names += " (no pressure force)";
-  return fmt::format("{} {}D over cluster pairs, {} {}", kernelName(pair.kernel), dimension,
-                     isCompiled(terms) ? "compiled for" : "generic loop (not compiled) for", names);
+  return fmt::format(
+      "{} {}D over cluster pairs, {} {}", kernelName(pair.kernel), dimension,
+      isCompiled(pair.kernel, terms) ? "compiled for" : "generic loop (not compiled) for", names);
 }
 
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension) {

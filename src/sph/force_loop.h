@@ -19,12 +19,14 @@ enum class PairLoopPath { Compiled, Generic };
 //   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab + R f_ab^4) ∇_a W_ab     (Monaghan 1992)
 //             + Σ_b m_b ν (ρ_a+ρ_b)/(ρ_a ρ_b) x_ab·∇_a W_ab/(r² + 0.01h²) v_ab  (Morris 1997, 8)
 //   dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab                                          (continuity)
-//             + 2 δ h c̄_ab Σ_b (ρ_a − ρ_b) F(r) m_b/ρ_b    (δ-SPH, Molteni & Colagrossi 2009)
+//             + 2 δ h c̄_ab Σ_b (ρ_a − ρ_b − ρ̄ g·x_ab/c̄²) F(r) m_b/ρ_b   (δ-SPH, Molteni &
+//               Colagrossi 2009; the hydrostatic part with `hydrostatic yes`, Fourtakas 2019)
 //   de_a/dt = Σ_b m_b (P_a/ρ_a² + ½ Π_ab) v_ab·∇_a W_ab                    (Monaghan 1992)
 //             + Σ_b m_b D (ρ_a+ρ_b)/(ρ_a ρ_b) (e_a − e_b) F(r)      (Cleary & Monaghan 1999, 8)
 // Writes f = m a (N), drho and de of owned particles. Specialised at compile time for the
-// dimension, the kernel and each listed combination of terms (pair_loop::kCompiledTerms), with
-// a generic loop for the others; chosen once per call.
+// dimension, the kernel and each combination of terms listed for its kernel
+// (pair_loop::kCompiledTerms), over cluster pairs, with a generic loop for the others and for
+// the index list; chosen once per call.
 // `deltaP` is tensCorr's Δp, already resolved (from the lattice when not given). Reads x, v,
 // ρ, P, c, e and m of owned and ghost particles (ghosts refreshed), packed into `arrays`, which a
 // run keeps from step to step so that they are allocated once.

@@ -1,8 +1,8 @@
 #pragma once
 // The pair loop's parts shared by its dispatcher (force_loop.cpp) and the translation units
 // that instantiate it, one per kernel and dimension (pair_loop_*.cpp): each instantiates the
-// loop for the compiled combinations of terms and the generic loop, over both traversals, and
-// splitting them lets a build compile the four in parallel.
+// loop over cluster pairs for the combinations of terms compiled for its kernel, and the
+// generic loop over both traversals; splitting them lets a build compile them in parallel.
 #include <array>
 #include <cstdint>
 
@@ -20,51 +20,78 @@ namespace sph::pair_loop {
 // combination runs the generic loop, which evaluates every term (a term that is off gets
 // neutral parameters and adds exact zeros) and stores only what the scene's terms produce. A new
 // combination that matters for speed is one more entry here.
-inline constexpr unsigned kCompiledTerms[] = {
+// Each is compiled for one family of kernels: LAMMPS's styles always take Lucy's kernel and
+// only they have their terms, while sph's own terms run with sph's kernels. Compiling every
+// combination for every kernel would add a third to the build for loops no scene takes; Lucy
+// with sph's terms (`pair_style sph lucy ...`) takes the generic loop, as `info` says.
+enum class KernelFamily { Sph, Lammps };
+struct CompiledCombination {
+  unsigned terms;
+  KernelFamily kernels;
+};
+inline constexpr CompiledCombination kCompiledTerms[] = {
     // pressure only
-    termBits<PressureTerm>,
+    {termBits<PressureTerm>, KernelFamily::Sph},
     // summation density
-    termBits<PressureTerm, ArtificialViscosityTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm>, KernelFamily::Sph},
     // summation density (Taylor–Green)
-    termBits<PressureTerm, LaminarViscosityTerm>,
+    {termBits<PressureTerm, LaminarViscosityTerm>, KernelFamily::Sph},
     // summation density (tension)
-    termBits<PressureTerm, TensileCorrectionTerm, LaminarViscosityTerm>,
+    {termBits<PressureTerm, TensileCorrectionTerm, LaminarViscosityTerm>, KernelFamily::Sph},
     // the bench without optional terms
-    termBits<PressureTerm, ContinuityTerm>,
+    {termBits<PressureTerm, ContinuityTerm>, KernelFamily::Sph},
     // dam breaks, tanks, drops
-    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>, KernelFamily::Sph},
     // the bench's terms sweep
-    termBits<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
+     KernelFamily::Sph},
     // Poiseuille, Couette, Taylor–Green
-    termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm>,
+    {termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm>, KernelFamily::Sph},
     // the bench's terms sweep
-    termBits<PressureTerm, ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, LaminarViscosityTerm, ContinuityTerm>,
+     KernelFamily::Sph},
     // δ-SPH dam breaks
-    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+     KernelFamily::Sph},
     // δ-SPH with the hydrostatic correction: tanks and dam breaks
-    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm,
-             HydrostaticDiffusionTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm,
+              HydrostaticDiffusionTerm>,
+     KernelFamily::Sph},
     // δ-SPH Taylor–Green
-    termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+    {termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
+     KernelFamily::Sph},
     // shocks (summation density)
-    termBits<PressureTerm, ArtificialViscosityTerm, EnergyTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, EnergyTerm>, KernelFamily::Sph},
     // shocks (continuity)
-    termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+     KernelFamily::Sph},
     // heat conduction in a fixed body (LAMMPS's sph/heatconduction: no force)
-    termBits<HeatConductionTerm>,
+    {termBits<HeatConductionTerm>, KernelFamily::Lammps},
     // LAMMPS's sph/idealgas
-    termBits<PressureTerm, LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+    {termBits<PressureTerm, LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
+     KernelFamily::Lammps},
     // LAMMPS's sph/taitwater and sph/taitwater/morris
-    termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
+    {termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
+     KernelFamily::Lammps},
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.
 inline constexpr unsigned kGeneric = kAllTerms + 1;
 
-// Whether `terms` has a loop of its own (otherwise the generic loop runs).
-constexpr bool isCompiled(unsigned terms) {
-  for (unsigned listed : kCompiledTerms) {
-    if (listed == terms) return true;
+// The family of a kernel: Lucy's is LAMMPS's, the others are sph's own.
+constexpr KernelFamily familyOf(KernelKind kernel) {
+  return kernel == KernelKind::Lucy ? KernelFamily::Lammps : KernelFamily::Sph;
+}
+template <typename Kernel>
+inline constexpr KernelFamily kFamily = KernelFamily::Sph;
+template <int Dim>
+inline constexpr KernelFamily kFamily<LucyKernel<Dim>> = KernelFamily::Lammps;
+
+// Whether `terms` has a loop of its own for `kernel` over cluster pairs (otherwise, and always
+// over the index list, the generic loop runs).
+constexpr bool isCompiled(KernelKind kernel, unsigned terms) {
+  for (const CompiledCombination& listed : kCompiledTerms) {
+    if (listed.terms == terms && listed.kernels == familyOf(kernel)) return true;
   }
   return false;
 }
@@ -89,8 +116,8 @@ using LoopFunction = void (*)(const LoopData&);
 
 enum class Traversal { List, Clusters };
 
-// The loop for (Kernel, traversal, terms): its own where isCompiled(terms), else the generic
-// one; a table lookup in the kernel's translation unit.
+// The loop for (Kernel, traversal, terms): its own over cluster pairs where isCompiled, else
+// the generic one; a table lookup in the kernel's translation unit.
 template <typename Kernel>
 LoopFunction selectLoop(Traversal traversal, unsigned terms);
 extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);

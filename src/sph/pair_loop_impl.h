@@ -455,9 +455,19 @@ constexpr LoopFunction loopOf(unsigned terms) {
     }
   };
   LoopFunction found = one.template operator()<kGeneric>();
+  // The index list has the generic loop only (force_loop.cpp).
+  if constexpr (T == Traversal::List) return found;
+  // Only the combinations listed for this kernel's family are instantiated.
   [&]<size_t... I>(std::index_sequence<I...>) {
-    ((terms == kCompiledTerms[I] ? (found = one.template operator()<kCompiledTerms[I]>()) : found),
-     ...);
+    (
+        [&] {
+          if constexpr (kCompiledTerms[I].kernels == kFamily<Kernel>) {
+            if (terms == kCompiledTerms[I].terms) {
+              found = one.template operator()<kCompiledTerms[I].terms>();
+            }
+          }
+        }(),
+        ...);
   }
   (std::make_index_sequence<std::size(kCompiledTerms)>{});
   return found;

@@ -1,5 +1,5 @@
-// The pair loop for Lucy's kernel in 2D: each compiled combination of terms and the generic
-// loop, over both traversals.
+// The pair loop for Lucy's kernel in 2D: over cluster pairs for each combination of terms
+// compiled for its kernel, and the generic loop over both traversals.
 #include "sph/pair_loop_impl.h"
 
 namespace sph::pair_loop {

@@ -2,10 +2,13 @@
 // what the machine has; a run whose clock or step counter cannot hold is refused before it
 // starts; a long create_atoms stops at a signal. Each changes nothing, and the shell goes on.
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -74,12 +77,19 @@ TEST_CASE("create_atoms on a lattice beyond the machine's memory is refused", "[
   const std::string error = t.errorOf("create_atoms 1 box");
   checkMemoryMessage(error, "ERROR: create_atoms: 9");
   CHECK(error.find(" particles need about ") != std::string::npos);
-  // A region's points are counted (without storing them) before it is refused.
-  REQUIRE_FALSE(t.run("region most block 0 0.9 0 0.9 INF INF units box\n"));
+  // A region's points are counted (without storing them) before it is refused: a square
+  // whose points need about twice the memory there is (counting a billion takes a while).
+  const auto available = sph::availableMemory();
+  REQUIRE(available);
+  const double perPoint =
+      2.0 * sizeof(sph::Vec3) + static_cast<double>(sph::Particles::bytesPerParticle(2));
+  const double side = std::min(0.9, std::sqrt(2.0 * available->bytes / perPoint / 9e8));
+  const auto points = static_cast<long>(std::floor(side / 3.3333333e-5)) + 1;  // per row
+  REQUIRE_FALSE(t.run(fmt::format("region most block 0 {} 0 {} INF INF units box\n", side, side)));
   const std::string withRegion = stateOf(t);
   const std::string regionError = t.errorOf("create_atoms 1 region most");
-  checkMemoryMessage(regionError, "ERROR: create_atoms: 7290");  // 27000^2 points
-  CHECK(regionError.find(" particles need about ") != std::string::npos);
+  checkMemoryMessage(regionError,
+                     fmt::format("ERROR: create_atoms: {} particles need about ", points * points));
   CHECK(stateOf(t) == withRegion);
   CHECK(withRegion != before);
 }

@@ -105,10 +105,14 @@ Expected byHand(const Particles& P, unsigned terms, KernelKind kernel, int dimen
 
 // The combinations to check: every compiled one and some that take the generic loop.
 std::vector<unsigned> combinations() {
-  std::vector<unsigned> all(std::begin(kCompiledTerms), std::end(kCompiledTerms));
+  std::vector<unsigned> all;
+  for (const CompiledCombination& listed : kCompiledTerms) all.push_back(listed.terms);
   for (unsigned terms : {kAllTerms, kAllTerms - kEnergy, kArtVisc | kTensCorr,
                          kLaminar | kEnergy | kDiffusion, kArtVisc | kEnergy | kHeat}) {
-    REQUIRE(!isCompiled(terms));
+    for (KernelKind kernel : {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::CubicSpline,
+                              KernelKind::Lucy}) {
+      REQUIRE(!isCompiled(kernel, terms));
+    }
     all.push_back(terms);
   }
   return all;
@@ -213,4 +217,26 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
       }
     }
   }
+}
+
+TEST_CASE("a listed combination is compiled for its family of kernels only", "[physics][pair]") {
+  const unsigned damBreak = termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>;
+  const unsigned taitwater =
+      termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>;
+  for (KernelKind kernel :
+       {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::CubicSpline}) {
+    CHECK(isCompiled(kernel, damBreak));
+    CHECK_FALSE(isCompiled(kernel, taitwater));
+  }
+  CHECK(isCompiled(KernelKind::Lucy, taitwater));
+  CHECK_FALSE(isCompiled(KernelKind::Lucy, damBreak));
+  // The run header says which loop a scene takes.
+  PairSphParams pair;
+  PhysicsConfig config;
+  configure(kArtVisc | kContinuity, KernelKind::Lucy, pair, config);
+  CHECK(describePairLoop(pair, config, 2) ==
+        "lucy 2D over cluster pairs, generic loop (not compiled) for artVisc + continuity");
+  pair.kernel = KernelKind::Wendland;
+  CHECK(describePairLoop(pair, config, 2) ==
+        "wendland 2D over cluster pairs, compiled for artVisc + continuity");
 }

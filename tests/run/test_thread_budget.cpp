@@ -26,7 +26,14 @@ TEST_CASE("the thread budget takes the CPUs other processes leave", "[run]") {
 
 namespace {
 // A 2D patch that runs for about a second on a loaded machine (five of the budget's load
-// samples at least), printing its state.
+// samples at least), printing its state. Built with AddressSanitizer the same steps take
+// twenty times as long, and the busy processes would hold the CPUs for all of it: there a
+// fifth of the steps lasts long enough.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr const char* kSteps = "300";
+#else
+constexpr const char* kSteps = "1500";
+#endif
 const std::string kScript =
     "dimension 2\nunits si\natom_style sph\nboundary f f p\nlattice sq 0.001\n"
     "region box block -5 65 -5 65 -0.5 0.5\ncreate_box 1 box\n"
@@ -36,7 +43,8 @@ const std::string kScript =
     "fix rho all sph/density/continuity\nfix nve all nve/sph\n"
     "fix g all gravity 9.81 vector 0 -1 0\ntimestep 1e-5\n"
     "variable rhomax equal reduce(max,all,rho)\nthermo 100\nthermo_style custom step ke v_rhomax\n"
-    "thermo_modify format float %.17g\nrun 1500\n";
+    "thermo_modify format float %.17g\nrun " +
+    std::string(kSteps) + "\n";
 
 // The thermo lines of a run's output.
 std::string thermo(const std::string& out) {
@@ -91,7 +99,8 @@ TEST_CASE("a scene of too few particles per thread runs on fewer threads", "[run
   // 21 x 21 = 441 particles: fewer than 800 for a second thread.
   std::string script = kScript;
   script.replace(script.find("region fill block 0 60 0 60"), 27, "region fill block 0 20 0 20");
-  script.replace(script.find("run 1500"), 8, "run 200");
+  script.replace(script.find("run " + std::string(kSteps)), 4 + std::string(kSteps).size(),
+                 "run 200");
   sphtest::RunOptions options;
   options.input = script;
   options.dir = dir.path();

@@ -154,12 +154,9 @@ TEST_CASE("Hydrostatic tank with delta-SPH: the hydrostatic correction keeps the
 
 TEST_CASE("Hydrostatic tank from a uniform start at h = 1.3 dx settles with corrected delta-SPH",
           "[validation][hydrostatic]") {
-  const Tank none = runTank(20, 10, "none", "uniform", 1.3);
+  // Without diffusion this start leaves 4.6 % against the Tait column (see above).
   const Tank fourtakas = runTank(20, 10, "fourtakas", "uniform", 1.3);
-  INFO("without diffusion: error " << none.error << ", against the Tait column " << none.errorExact
-                                   << "; Fourtakas: " << fourtakas.error << ", "
-                                   << fourtakas.errorExact);
-  CHECK(none.errorExact > 0.03);
+  INFO("error " << fourtakas.error << ", against the Tait column " << fourtakas.errorExact);
   CHECK(fourtakas.errorExact < 0.0094);
   CHECK(fourtakas.error < 0.028);
   CHECK(fourtakas.lost == 0);
