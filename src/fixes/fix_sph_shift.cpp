@@ -34,38 +34,52 @@ void computeShifts(const Particles& P, const NeighborList& list, const Kernel& k
   const double cut2 = 4.0 * kernel.h * kernel.h;
   const double w0 = kernel.W(0.0);
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
+  const auto x = P.x.pointers(), v = P.v.pointers();  // the scene's `dimension` components
+  const double* rho = P.rho.data();
+  const double* mass = P.mass.data();
+  // The sums in plain doubles over the components: Eigen's small temporaries in this loop cost
+  // little at -O3 but make it 20 times slower under AddressSanitizer (each one's stack slot
+  // poisoned and unpoisoned per neighbour), which the test suite runs too.
 #pragma omp parallel for schedule(dynamic, 128)
   for (std::int64_t a = 0; a < n; ++a) {
     if (!(P.groupMask[a] & groupBit)) continue;
-    const Vec3 xa = P.x[a], va = P.v[a];
-    const double rhoa = P.rho[a], Va = P.mass[a] / rhoa;
+    const double rhoa = rho[a], Va = mass[a] / rhoa;
     double C = Va * w0;
-    Vec3 gradC = Vec3::Zero(), gradRho = Vec3::Zero();
-    Eigen::Matrix3d gradV = Eigen::Matrix3d::Zero();  // (∂v_i/∂x_j)
+    double gradC[3] = {}, gradRho[3] = {};
+    double gradV[3][3] = {};  // (∂v_i/∂x_j)
     for (const std::uint32_t* it = list.begin(a); it != list.end(a); ++it) {
       const std::uint32_t b = *it;
-      const Vec3 xab = xa - P.x[b];
-      const double r2 = xab.squaredNorm();
+      double xab[3] = {}, r2 = 0.0;
+      for (int j = 0; j < dimension; ++j) {
+        xab[j] = x[j][a] - x[j][b];
+        r2 += xab[j] * xab[j];
+      }
       if (r2 >= cut2) continue;
       const double r = std::sqrt(r2);
-      const double Vb = P.mass[b] / P.rho[b];
-      const Vec3 gradW = kernel.gradFactor(r) * xab;
+      const double Vb = mass[b] / rho[b];
+      const double VbF = Vb * kernel.gradFactor(r);  // V_b ∇_a W_ab = VbF x_ab
       C += Vb * kernel.W(r);
-      gradC += Vb * gradW;
+      for (int j = 0; j < dimension; ++j) gradC[j] += VbF * xab[j];
       if (correct) {
-        gradV += (Vb * (P.v[b] - va)) * gradW.transpose();
-        gradRho += (Vb * (P.rho[b] - rhoa)) * gradW;
+        const double drho = rho[b] - rhoa;
+        for (int i = 0; i < dimension; ++i) {
+          const double dv = v[i][b] - v[i][a];
+          for (int j = 0; j < dimension; ++j) gradV[i][j] += dv * VbF * xab[j];
+          gradRho[i] += drho * VbF * xab[i];
+        }
       }
     }
     Shift& s = shifts[static_cast<size_t>(a)];
     if (C < FixSphShift::kSurfaceKernelSum) continue;
-    Vec3 dr = -D * gradC;
+    Vec3 dr = -D * Vec3(gradC[0], gradC[1], gradC[2]);
     const double limit = maxFraction * std::pow(Va, 1.0 / dimension), length = dr.norm();
     if (length > limit) dr *= limit / length;
     s.dr = dr;
     if (correct) {
-      s.dv = gradV * dr;
-      s.drho = gradRho.dot(dr);
+      for (int i = 0; i < 3; ++i) {
+        s.dv[i] = gradV[i][0] * dr.x() + gradV[i][1] * dr.y() + gradV[i][2] * dr.z();
+      }
+      s.drho = gradRho[0] * dr.x() + gradRho[1] * dr.y() + gradRho[2] * dr.z();
     }
   }
 }
