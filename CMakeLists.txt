@@ -68,8 +68,8 @@ endif()
 # SPH_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer for every target (the
 # test suite's second build in scripts/test); any report ends the process with an error.
 option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-# The pair loop is instrumented too (its files compile in about 25 s each so); OFF leaves
-# them uninstrumented, for a quicker sanitizer build of the rest.
+# The pair loop is instrumented too (its files then take about three times as long to
+# compile); OFF leaves them uninstrumented, for a quicker sanitizer build of the rest.
 option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" ON)
 # -O1 (after the build type's -O3) and -g1 (line tables, enough for the reports' stack traces)
 # compile in about 0.55 of the time of -O3 -g; the pair loop keeps -O3.
@@ -140,6 +140,15 @@ list(FILTER SPH_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/fuzz_target\\.cpp$")
 add_library(sph_test_objects OBJECT ${SPH_TEST_SOURCES})
 target_link_libraries(sph_test_objects PUBLIC sph_commands Catch2::Catch2)
 target_include_directories(sph_test_objects PRIVATE tests)
+# The tests' own code is set-up and checks; the engine they drive keeps the build's -O3. -O1
+# compiles them in four fifths of the time, and in sanitizer builds -O0 in about half (there
+# the commands too, which parse words once per line: the engine under them keeps -O1).
+if(SPH_SANITIZE OR SPH_FUZZ)
+  target_compile_options(sph_test_objects PRIVATE -O0)
+  target_compile_options(sph_commands PRIVATE -O0)
+else()
+  target_compile_options(sph_test_objects PRIVATE -O1)
+endif()
 target_precompile_headers(sph_test_objects PRIVATE <catch2/catch.hpp> <cmath> <filesystem> <fstream>
                           <sstream> <vector> <Eigen/Core> <fmt/format.h> commands/commands.h
                           src/app/session.h src/shell/interpreter.h)
