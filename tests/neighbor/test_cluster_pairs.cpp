@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <utility>
 
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
@@ -22,6 +24,17 @@ void addGhosts(Particles& P, int perSide, double dx) {
     if (P.x[i][1] < 3.0 * dx) P.addGhost(i, Vec3(0.0, perSide * dx, 0.0));
   }
   refreshGhosts(P);
+}
+
+// |x_p - x_q|^2 from the coordinate arrays: the brute-force checks below visit every pair, and
+// in plain doubles they take seconds, not minutes, in the sanitizer build's -O0 test code.
+double distance2(const std::array<const double*, 3>& x, int dimension, size_t p, size_t q) {
+  double r2 = 0.0;
+  for (int d = 0; d < dimension; ++d) {
+    const double t = x[d][p] - x[d][q];
+    r2 += t * t;
+  }
+  return r2;
 }
 
 // shares[p * n + q]: how often particle p receives the share of its pair with q from the
@@ -69,12 +82,13 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
         const size_t n = P.size();
         const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
         size_t pairs = 0;
+        const auto x = std::as_const(P.x).pointers();
         for (size_t p = 0; p < P.owned(); ++p) {
           for (size_t q = 0; q < n; ++q) {
             const std::uint8_t count = shares[p * n + q];
             if (count > 1)
               FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
-            if (q == p || (P.x[p] - P.x[q]).norm() >= cutoff) continue;
+            if (q == p || distance2(x, dimension, p, q) >= cutoff * cutoff) continue;
             ++pairs;
             if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
           }
@@ -121,11 +135,12 @@ TEST_CASE("cluster pairs leave out the pairs of types that do not interact, and 
     const size_t n = P.size();
     const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
     size_t kept = 0, left = 0;
+    const auto x = std::as_const(P.x).pointers();
     for (size_t p = 0; p < P.owned(); ++p) {
       for (size_t q = 0; q < n; ++q) {
         const std::uint8_t count = shares[p * n + q];
         // A tile's lanes beyond the cutoff are masked by the loop: those may be met (once).
-        const bool within = q != p && (P.x[p] - P.x[q]).norm() < cutoff;
+        const bool within = q != p && distance2(x, dimension, p, q) < cutoff * cutoff;
         const bool typesInteract = interacts[P.type[p] * 4 + P.type[q]];
         const bool wanted = within && typesInteract;
         if (count > 1 || (wanted && count != 1) || (!typesInteract && count != 0)) {
