@@ -22,10 +22,22 @@ Entry fixCheckTimestepSphEntry() {
           "check/timestep/sph",
           "guard the time step",
           "fix ID GROUP check/timestep/sph N FRACTION",
-          R"help(Every N steps compares the time step with the stability limit of the current
-state, min(h / max(c + |v|), sqrt(h / max|a|), 0.125 h^2/nu) (the conditions of dt/sph with
-CFL = 1). Above FRACTION of the limit it warns once, naming the particle and the condition;
-above the limit itself it stops the run with an error.
+          R"help(Before the first step and every N steps compares the time step with the
+stability limit, the smaller of
+  the integrator's limit at rest   0.4 H / c0
+  the present state's conditions   min(H / max(c + |v|), sqrt(H / max|a|), 0.125 H^2/nu)
+with H the pair style's smoothing length, c0 the largest sound speed at the reference
+density of the scene's equations of state (fix sph/pressure; at least artVisc's CAB; this
+limit is left out where none has one, as for an ideal gas), c the particle's sound speed
+(at least CAB), and the second line the conditions of dt/sph at CFL = 1. 0.4 h/c0 is what this
+integrator takes: in the dam break of share/validation/timestep a fixed step of up to 0.44
+h/c0 runs to its end and 0.45 blows up, while the impact's brief rise of c + |v| (by half)
+does no harm. Above FRACTION of the limit it warns once, naming the particle and the
+condition; above the limit it stops the run with an error, so a step that would blow up is
+refused at step 0.
+
+  N          steps between checks, > 0
+  FRACTION   0 < FRACTION <= 1, of the limit
 
 sph's own: LAMMPS has no guard of the SPH time step (its fix dt/reset, also in sph,
 limits the distance moved per step).

@@ -8,6 +8,7 @@
 
 #include "core/communicator.h"
 #include "core/error.h"
+#include "fixes/fix_sph_pressure.h"
 #include "fixes/timestep_limit.h"
 #include "io/binary_stream.h"
 #include "state/run_context.h"
@@ -85,14 +86,37 @@ void FixCheckTimestepSph::endOfStep(RunContext& context) {
   if (context.system.step % every_ == 0) check(context);
 }
 
+namespace {
+// The largest sound speed at the reference density of the scene's equations of state (fix
+// sph/pressure), at least artVisc's CAB; 0 where no equation of state has one (ideal gas).
+double referenceSignalSpeed(const System& s) {
+  double c = 0.0;
+  for (const auto& fix : s.fixes) {
+    if (const auto* eos = dynamic_cast<const FixSphPressure*>(fix.get())) {
+      c = std::max(c, referenceSoundSpeed(eos->eos()));
+    }
+  }
+  if (c > 0.0 && s.pair->artVisc) c = std::max(c, s.pair->artVisc->soundSpeed);
+  return c;
+}
+}  // namespace
+
 void FixCheckTimestepSph::check(RunContext& context) {
   const System& s = context.system;
   const TimestepLimit limit = timestepLimit(s);
   const bool acoustic = limit.acoustic <= limit.force;
-  const double stable = limit.stable(1.0);
+  // The integrator's own limit, 0.4 h/c_ref against the state at rest, and the conditions of
+  // the present state at CFL 1 (which the impact of a surge may raise for a while without
+  // harm; share/validation/README.md, the time-step case).
+  const double cRef = referenceSignalSpeed(s);
+  const double atRest =
+      cRef > 0.0 ? kIntegratorCfl * s.pair->h / cRef : std::numeric_limits<double>::infinity();
+  const double stable = std::min(limit.stable(1.0), atRest);
   const std::int64_t particle = acoustic ? limit.acousticId : limit.forceId;
   const std::string cause =
-      stable == 0.125 * limit.viscous      ? std::string("the viscous condition h^2/(8 nu)")
+      stable == atRest ? fmt::format("the integrator's limit {} h/c0 at rest (c0 = {:.6g} m/s)",
+                                     kIntegratorCfl, cRef)
+      : stable == 0.125 * limit.viscous    ? std::string("the viscous condition h^2/(8 nu)")
       : stable == 0.125 * limit.conduction ? std::string("the conduction condition h^2/(8 D)")
       : acoustic ? fmt::format("the acoustic condition at particle {} (c + |v| = {:.6g} m/s)",
                                particle, s.pair->h / limit.acoustic)

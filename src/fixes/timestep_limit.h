@@ -13,6 +13,9 @@ namespace sph {
 //   viscous     h² / ν   (laminarVisc only)
 //   conduction  h² / D   (heatConduction only)
 // acoustic and force with the particle that sets them, for messages.
+// The integrator's limit against the state at rest, as a CFL of h/c0: the largest fixed step
+// at which share/validation/timestep's dam break ran to its end was 0.44 h/c0, 0.45 blew up.
+inline constexpr double kIntegratorCfl = 0.4;
 struct TimestepLimit {
   double acoustic = 0.0, force = 0.0, viscous = 0.0, conduction = 0.0;
   std::int64_t acousticId = 0, forceId = 0;  // the particles that set them

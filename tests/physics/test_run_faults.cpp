@@ -226,8 +226,8 @@ TEST_CASE("a particle leaving a fixed boundary is an error, or is dropped and co
 }
 
 namespace {
-// A patch at rest with a Tait fluid of sound speed 10 m/s, h = 1.3 mm: the stability limit is
-// h/c0 = 1.3e-4 s (no pressure, so no force).
+// A patch at rest with a Tait fluid of sound speed 10 m/s, h = 1.3 mm: the acoustic condition
+// is h/c0 = 1.3e-4 s (no pressure, so no force), and the integrator's limit at rest 0.4 of it.
 constexpr double kH = 0.0013;
 double restingPatch(TestSession& t, double dtOverLimit, const std::string& extra = "") {
   System& s = t.session().system();
@@ -244,43 +244,42 @@ double restingPatch(TestSession& t, double dtOverLimit, const std::string& extra
 TEST_CASE("fix check/timestep/sph warns above FRACTION of the limit, stops above it", "[fixes]") {
   SECTION("below FRACTION: quiet") {
     TestSession t;
-    restingPatch(t, 0.4, "fix guard all check/timestep/sph 1 0.5\n");
+    restingPatch(t, 0.16, "fix guard all check/timestep/sph 1 0.5\n");  // 40 % of 0.4 h/c0
     REQUIRE_FALSE(t.run("run 10\n"));
     CHECK(t.errors().find("WARNING:") == std::string::npos);
   }
   SECTION("above FRACTION: one warning") {
     TestSession t;
-    const double limit = restingPatch(t, 0.6, "fix guard all check/timestep/sph 1 0.5\n");
+    const double limit = restingPatch(t, 0.24, "fix guard all check/timestep/sph 1 0.5\n");
     REQUIRE_FALSE(t.run("run 10\n"));
     CHECK(t.session().system().step == 10);
     const std::string errors = t.errors();
     INFO(errors);
     CHECK(count(errors, "WARNING:") == 1);
-    CHECK(errors.find(fmt::format("is 60% of the stability limit {:.6g} s set by the acoustic "
-                                  "condition at particle",
-                                  limit)) != std::string::npos);
+    CHECK(errors.find(fmt::format("is 60% of the stability limit {:.6g} s set by the integrator's "
+                                  "limit 0.4 h/c0 at rest (c0 = 10 m/s)",
+                                  0.4 * limit)) != std::string::npos);
     CHECK(errors.find("(fix guard warns above 50%)") != std::string::npos);
   }
   SECTION("above the limit at the start: an error, nothing run") {
     TestSession t;
-    const double limit = restingPatch(t, 1.2, "fix guard all check/timestep/sph 1 0.5\n");
+    const double limit = restingPatch(t, 0.48, "fix guard all check/timestep/sph 1 0.5\n");
     const auto error = t.run("run 10\n");
     REQUIRE(error);
     const std::string first = error->substr(0, error->find('\n'));
     INFO(first);
     CHECK(first.find(fmt::format("ERROR: step 0: time step {:.6g} s is above the stability limit "
-                                 "{:.6g} s set by the acoustic condition at particle",
-                                 1.2 * limit, limit)) == 0);
-    CHECK(first.find("(c + |v| = 10 m/s) (fix guard check/timestep/sph) (in.test:1)") !=
-          std::string::npos);
+                                 "{:.6g} s set by the integrator's limit 0.4 h/c0 at rest (c0 = "
+                                 "10 m/s) (fix guard check/timestep/sph) (in.test:1)",
+                                 0.48 * limit, 0.4 * limit)) == 0);
     CHECK(t.session().system().step == 0);
   }
   SECTION("crossing the limit during the run: an error at that step, the state before it") {
     // The patch accelerates as a whole (no compression), so c + |v| grows past h/dt.
     TestSession t;
-    restingPatch(t, 0.95,
-                 "fix guard all check/timestep/sph 1 0.5\nfix g all gravity 1000 vector 1 0 0\n");
-    const auto error = t.run("run 50\n");
+    restingPatch(t, 0.38,
+                 "fix guard all check/timestep/sph 1 0.5\nfix g all gravity 2e4 vector 1 0 0\n");
+    const auto error = t.run("run 100\n");
     REQUIRE(error);
     const std::string first = error->substr(0, error->find('\n'));
     INFO(first);
@@ -289,11 +288,12 @@ TEST_CASE("fix check/timestep/sph warns above FRACTION of the limit, stops above
     const std::int64_t failed = std::stoll((*m)[1]);
     CHECK(failed > 2);
     CHECK(first.find("is above the stability limit") != std::string::npos);
+    CHECK(first.find("set by the acoustic condition at particle") != std::string::npos);
     const System& s = t.session().system();
     CHECK(s.step == failed - 1);
     // At that state dt is still within the limit h / (c0 + |v|).
     CHECK(s.dt * (10.0 + s.particles.v[0].norm()) <= kH);
-    CHECK(count(t.errors(), "WARNING:") == 1);
+    CHECK(count(t.errors(), "WARNING:") == 1);  // 95 % of 0.4 h/c0 at the start
   }
 }
 

@@ -3,11 +3,11 @@
 // the far wall). Measured on this code at N = 20:
 //   fix dt/sph 0.25: completes (2900 steps, dt from 0.161 to 0.25 h/c0), density 0.881 ..
 //   1.158 rho0 over the run (the impact on the far wall), nothing lost;
-//   a fixed step 0.25 h/c0 also completes; 0.4 h/c0 completes, 0.45 h/c0 blows up;
-//   a fixed step 3x the adaptive one (0.75 h/c0, below check/timestep/sph's limit h/(c + |v|)):
-//   the guard warns at step 0 (75 % of the limit) and stops the run at step 40, where the
-//   blow-up has doubled c + |v|; without the guard the density check stops it at step 41;
-//   a fixed step 3 h/c0: the guard stops it at step 0.
+//   a fixed step of 0.25 to 0.44 h/c0 also completes, 0.45 h/c0 and above blow up:
+//   check/timestep/sph's limit, 0.4 h/c0 against the state at rest, refuses them at step 0
+//   and warns about 0.3 (75 % of it, above the scene's FRACTION 0.7), which completes; without
+//   the guard the density check stops a fixed step 3x the adaptive one (0.75 h/c0) at step 41;
+//   3 h/c0 is refused at step 0.
 // Each stop is an error naming the step, the particle and the quantity, with the last good
 // state kept (finite, density inside [0.5, 2] rho0): never a silent NaN.
 #include <fmt/format.h>
@@ -88,30 +88,31 @@ TEST_CASE("Time step: fix dt/sph keeps a dam break stable to T = 4", "[validatio
   CHECK(o.step < 3400);       // measured 2900
 }
 
-TEST_CASE("Time step: a fixed step 3x too large is stopped by check/timestep/sph",
+TEST_CASE("Time step: a fixed step that would blow up is refused at step 0",
           "[validation][timestep]") {
-  const Outcome o = runTimestep("variable mode index fixed\nvariable cfl index 0.75\n");
+  // 0.45 h/c0 blows up without the guard (at step 1104); the integrator's limit is 0.4 h/c0.
+  const Outcome o = runTimestep("variable mode index fixed\nvariable cfl index 0.45\n");
   REQUIRE(o.error);
-  INFO(*o.error << "\n" << o.warnings);
-  // The warning at set-up: 0.75 h/c0 is 75 % of h/(c0 + 0).
-  CHECK(o.warnings.find("WARNING: step 0: time step 0.000348037 s is 75% of the stability limit "
-                        "0.000464049 s set by the acoustic condition at particle ") !=
-        std::string::npos);
-  CHECK(o.warnings.find("(c + |v| = 14.0071 m/s) (fix guard warns above 50%)") !=
-        std::string::npos);
-  // The error when the growing c + |v| has put the step above the limit.
-  CHECK(sphtest::searchPattern(
-      *o.error,
-      "step [0-9]+: time step 0\\.000348037 s is above the stability limit "
-      "[0-9.e-]+ s set by the acoustic condition at particle [0-9]+ \\(c \\+ "
-      "\\|v\\| = [0-9.]+ m/s\\) \\(fix guard check/timestep/sph\\)"));
-  const std::int64_t step = namedStep(*o.error, "");
-  CHECK(step > 0);
-  CHECK(step <= 50);          // measured 40: caught within a few checks, before any NaN
-  CHECK(o.step == step - 1);  // the state of the last good step is kept
+  INFO(*o.error);
+  CHECK(o.error->find("step 0: time step 0.000208822 s is above the stability limit 0.00018562 s "
+                      "set by the integrator's limit 0.4 h/c0 at rest (c0 = 14.0071 m/s) (fix "
+                      "guard check/timestep/sph)") != std::string::npos);
+  CHECK(o.step == 0);
   CHECK(o.finite);
-  CHECK(o.rhoMin >= 500);
-  CHECK(o.rhoMax <= 2000);
+}
+
+TEST_CASE("Time step: a fixed step below the limit is warned about above FRACTION and runs",
+          "[validation][timestep]") {
+  // Through the impact on the far wall, where c + |v| rises from 14.0 to 21.1 m/s for a while.
+  const Outcome o = runTimestep("variable mode index fixed\nvariable cfl index 0.3\n");
+  INFO(o.error.value_or("") << "\n" << o.warnings);
+  REQUIRE_FALSE(o.error);
+  CHECK(o.warnings.find("WARNING: step 0: time step 0.000139215 s is 75% of the stability limit "
+                        "0.00018562 s set by the integrator's limit 0.4 h/c0 at rest (c0 = "
+                        "14.0071 m/s) (fix guard warns above 70%)") != std::string::npos);
+  CHECK(o.time >= 4.0 / std::sqrt(2 * 9.81 / 0.1));
+  CHECK(o.lost == 0);
+  CHECK(o.finite);
 }
 
 TEST_CASE("Time step: without the guard the density check stops a 3x too large step",
@@ -138,10 +139,9 @@ TEST_CASE("Time step: a fixed step 3x the stability limit is refused at step 0",
   const Outcome o = runTimestep("variable mode index fixed\nvariable cfl index 3\n");
   REQUIRE(o.error);
   INFO(*o.error);
-  CHECK(o.error->find("step 0: time step 0.00139215 s is above the stability limit 0.000464049 s "
-                      "set by the acoustic condition at particle ") != std::string::npos);
-  CHECK(o.error->find("(c + |v| = 14.0071 m/s) (fix guard check/timestep/sph)") !=
-        std::string::npos);
+  CHECK(o.error->find("step 0: time step 0.00139215 s is above the stability limit 0.00018562 s "
+                      "set by the integrator's limit 0.4 h/c0 at rest (c0 = 14.0071 m/s) (fix "
+                      "guard check/timestep/sph)") != std::string::npos);
   CHECK(o.step == 0);
   CHECK(o.finite);
 }
