@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/communicator.h"
+#include "core/thread_share.h"
 #include "sph/physics_config.h"
 #include "state/run_context.h"
 #include "state/system.h"
@@ -23,9 +24,23 @@ void FixGravity::postForce(RunContext& context) {
   Particles& P = context.system.particles;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   const std::uint32_t bit = groupBit();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (P.groupMask[i] & bit) P.f[i] += P.mass[i] * g_;
+  const std::uint32_t* mask = P.groupMask.data();
+  const double* mass = P.mass.data();
+  const auto f = P.f.pointers();
+  const int dimension = P.dimension();
+  // Per component and by a select, so that the loop vectorises (a branch per particle, or a
+  // Vec3 through the field's accessor, keeps it scalar); one parallel region for all of them.
+#pragma omp parallel
+  {
+    const IndexShare share = threadShare(n);
+    for (int d = 0; d < dimension; ++d) {
+      double* fd = f[d];
+      const double g = g_[d];
+#pragma omp simd
+      for (std::int64_t i = share.begin; i < share.end; ++i) {
+        fd[i] = (mask[i] & bit) != 0 ? fd[i] + mass[i] * g : fd[i];
+      }
+    }
   }
 }
 

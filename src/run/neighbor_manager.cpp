@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 
@@ -153,13 +154,23 @@ bool NeighborManager::due(const System& system) const {
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   const int dimension = P.dimension();
   const auto x = P.x.pointers(), b = atBuild.pointers();
-  double largest = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest)
-  for (std::int64_t i = 0; i < n; ++i) {
-    double moved2 = 0.0;
-    for (int d = 0; d < dimension; ++d) moved2 += (x[d][i] - b[d][i]) * (x[d][i] - b[d][i]);
-    largest = std::max(largest, moved2);
-  }
+  // The dimension as a constant and the components as plain pointers, so that the loop
+  // vectorises without gathers.
+  const auto largestMove = [n]<int Dim>(std::array<const double*, 3> x,
+                                        std::array<const double*, 3> b) {
+    const double *x0 = x[0], *x1 = x[1], *x2 = x[2], *b0 = b[0], *b1 = b[1], *b2 = b[2];
+    double largest = 0.0;
+#pragma omp parallel for simd schedule(static) reduction(max : largest)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const double d0 = x0[i] - b0[i], d1 = x1[i] - b1[i];
+      const double d2 = Dim == 3 ? x2[i] - b2[i] : 0.0;
+      const double moved2 = Dim == 3 ? d0 * d0 + d1 * d1 + d2 * d2 : d0 * d0 + d1 * d1;
+      largest = std::max(largest, moved2);
+    }
+    return largest;
+  };
+  const double largest = dimension == 3 ? largestMove.template operator()<3>(x, b)
+                                        : largestMove.template operator()<2>(x, b);
   return world().max(largest) > limit2;
 }
 

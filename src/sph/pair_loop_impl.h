@@ -86,25 +86,24 @@ class PairTerms {
     double x0, x1, x2, v0, v1, v2, rho, pr, R, c, mass, volume, e;
     [[no_unique_address]] std::conditional_t<corrected, Correction, NoCorrection> L;
   };
-  Centre centre(std::int64_t a) const {
-    Centre out{x0[a],
-               x1[a],
-               z ? x2[a] : 0.0,
-               needVelocity ? v0[a] : 0.0,
-               needVelocity ? v1[a] : 0.0,
-               needVelocity && z ? v2[a] : 0.0,
-               rho[a],
-               pr[a],
-               tensileR ? R[a] : 0.0,
-               soundSpeed ? c[a] : 0.0,
-               mass[a],
-               volumes ? volume[a] : 0.0,
-               internalEnergy ? e[a] : 0.0,
-               {}};
+  // Written field by field in place: a Centre built elsewhere and copied is read back as wide
+  // loads of narrow stores, which the core cannot forward (a stall per centre).
+  void fillCentre(Centre& out, std::int64_t a) const {
+    out.x0 = x0[a], out.x1 = x1[a], out.x2 = z ? x2[a] : 0.0;
+    out.v0 = needVelocity ? v0[a] : 0.0, out.v1 = needVelocity ? v1[a] : 0.0;
+    out.v2 = needVelocity && z ? v2[a] : 0.0;
+    out.rho = rho[a], out.pr = pr[a], out.mass = mass[a];
+    out.R = tensileR ? R[a] : 0.0, out.c = soundSpeed ? c[a] : 0.0;
+    out.volume = volumes ? volume[a] : 0.0, out.e = internalEnergy ? e[a] : 0.0;
     if constexpr (corrected) {
-      out.L = {L_.Lxx[a],           L_.Lyy[a],           L_.Lxy[a],
-               z ? L_.Lzz[a] : 0.5, z ? L_.Lxz[a] : 0.0, z ? L_.Lyz[a] : 0.0};
+      out.L.Lxx = L_.Lxx[a], out.L.Lyy = L_.Lyy[a], out.L.Lxy = L_.Lxy[a];
+      out.L.Lzz = z ? L_.Lzz[a] : 0.5, out.L.Lxz = z ? L_.Lxz[a] : 0.0;
+      out.L.Lyz = z ? L_.Lyz[a] : 0.0;
     }
+  }
+  Centre centre(std::int64_t a) const {
+    Centre out;
+    fillCentre(out, a);
     return out;
   }
 
@@ -116,7 +115,8 @@ class PairTerms {
   [[gnu::always_inline]] PairLane pieces(const Centre& a, std::int64_t b, bool valid) const {
     PairLane l;
     l.dx0 = a.x0 - x0[b], l.dx1 = a.x1 - x1[b], l.dx2 = z ? a.x2 - x2[b] : 0.0;
-    l.r2 = l.dx0 * l.dx0 + l.dx1 * l.dx1 + (z ? l.dx2 * l.dx2 : 0.0);
+    // In 2D no "+ 0.0": the compiler may not drop it (it would turn −0 into +0).
+    l.r2 = z ? l.dx0 * l.dx0 + l.dx1 * l.dx1 + l.dx2 * l.dx2 : l.dx0 * l.dx0 + l.dx1 * l.dx1;
     l.r = std::sqrt(l.r2);
     l.inside = valid & (l.r2 < cut2);
     // ∇_a W_ab = F x_ab. Computed for every lane and then selected, so that the kernel's
@@ -126,7 +126,7 @@ class PairTerms {
     if constexpr (needVelocity) {
       l.dv0 = a.v0 - v0[b], l.dv1 = a.v1 - v1[b];
       if constexpr (z) l.dv2 = a.v2 - v2[b];
-      l.vr = l.dv0 * l.dx0 + l.dv1 * l.dx1 + (z ? l.dv2 * l.dx2 : 0.0);
+      l.vr = z ? l.dv0 * l.dx0 + l.dv1 * l.dx1 + l.dv2 * l.dx2 : l.dv0 * l.dx0 + l.dv1 * l.dx1;
     }
     // The gradient's direction: x_ab unless GradientCorrectionTerm corrects it.
     l.g0 = l.dx0, l.g1 = l.dx1, l.g2 = l.dx2, l.vg = l.vr;
@@ -257,7 +257,7 @@ class PairTerms {
     const std::int64_t iStart = pairs.clusterStart(c);
     const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
     Centre centres[kTile];
-    for (int i = 0; i < iLength; ++i) centres[i] = centre(iStart + i);
+    for (int i = 0; i < iLength; ++i) fillCentre(centres[i], iStart + i);
     ClusterSums acc;
     for (int i = 0; i < iLength; ++i) {
       for (int k = 0; k < kTile; ++k) {
