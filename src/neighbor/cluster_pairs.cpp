@@ -126,7 +126,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
     Chunk& chunk = chunks_[static_cast<size_t>(k)];
     std::vector<std::uint32_t> others;
     std::vector<std::uint8_t> othersReach;
-    chunk.tiles.clear(), chunk.reach.clear();
+    chunk.tiles.clear(), chunk.reach.clear(), chunk.rows = 0;
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       const Bounds& box = bounds[c];
       const int y = static_cast<int>(columnOf[c] % dims[1]);
@@ -181,6 +181,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             if (reach == 0) continue;
             (sameChunk ? chunk.tiles : others).push_back(j);
             (sameChunk ? chunk.reach : othersReach).push_back(static_cast<std::uint8_t>(reach));
+            chunk.rows += static_cast<std::uint64_t>(std::popcount(reach));
             pairs += static_cast<std::uint64_t>(std::popcount(reach)) * kClusterSize;
           }
         }
@@ -192,6 +193,26 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
     }
   }
   tilePairs_ = pairs;
+  rowsBefore_.assign(chunks_.size() + 1, 0);
+  for (size_t k = 0; k < chunks_.size(); ++k) rowsBefore_[k + 1] = rowsBefore_[k] + chunks_[k].rows;
+}
+
+ClusterPairs::ChunkRange ClusterPairs::threadChunks(int thread, int threads) const {
+  const std::int64_t chunks = static_cast<std::int64_t>(chunks_.size());
+  if (chunks == 0) return {0, 0};
+  // Thread t starts at the first chunk with at least t / threads of the work before it; the
+  // last thread ends at the last chunk, so that chunks without rows are summed too (their
+  // sums are set to zero there).
+  const auto start = [&](int t) -> std::int64_t {
+    if (t <= 0) return 0;
+    if (t >= threads) return chunks;
+    const std::uint64_t total = rowsBefore_.back();
+    const std::uint64_t target =
+        (total * static_cast<std::uint64_t>(t) + threads - 1) / static_cast<std::uint64_t>(threads);
+    return std::lower_bound(rowsBefore_.begin(), rowsBefore_.end() - 1, target) -
+           rowsBefore_.begin();
+  };
+  return {start(thread), start(thread + 1)};
 }
 
 }  // namespace sph

@@ -45,8 +45,19 @@ class ClusterPairs {
     // bounding box. The others have no pair in the tile (until the next build, as the cutoff
     // holds the skin) and skip it.
     std::vector<std::uint8_t> reach;
+    std::uint64_t rows = 0;  // the reaching i particles over all its tiles: the chunk's work
   };
   const std::vector<Chunk>& chunks() const { return chunks_; }
+
+  // The chunks that thread `thread` of `threads` takes: a contiguous run, of about the same
+  // work (rows) as the other threads' runs. A static share rather than dynamic scheduling: a
+  // thread then sums the same particles at every step, about those that the passes over
+  // particles give it (threadShare), so that what it writes stays in its own core's cache
+  // instead of being fetched from the other core's. Which thread sums a chunk changes no result.
+  struct ChunkRange {
+    std::int64_t begin, end;
+  };
+  ChunkRange threadChunks(int thread, int threads) const;
   // The tiles of i-cluster c within its chunk's `tiles`: [tileBegin, newtonEnd) are j-clusters
   // of the same chunk at or after c (Newton's third law; the pairs b > a of the tile), and
   // [newtonEnd, tileEnd) are j-clusters of other chunks (only c's own share).
@@ -77,6 +88,7 @@ class ClusterPairs {
   std::vector<std::uint32_t> clusterStart_;
   std::vector<std::uint32_t> tileBegin_, newtonEnd_, tileEnd_;
   std::vector<Chunk> chunks_;
+  std::vector<std::uint64_t> rowsBefore_;  // the rows of chunks 0 .. k - 1, for k = 0 .. chunks
   std::uint64_t tilePairs_ = 0;
 };
 

@@ -1,5 +1,7 @@
 // Summation density over cluster pairs: the pair loop's traversal (pair_loop_impl.h) with one
 // field, so that the kernel sums vectorise and need no index list.
+#include <omp.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -21,49 +23,52 @@ void sumOverClusters(const Kernel& kernel, const ClusterPairs& pairs, const doub
                      double* sum) {
   constexpr bool z = Kernel::dimension == 3;
   const double cut2 = kernel.support() * kernel.support();
-  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
-#pragma omp parallel for schedule(dynamic, 1) firstprivate(kernel)
-  for (std::int64_t n = 0; n < chunks; ++n) {
-    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(n)];
-    const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
-    const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
-    for (std::int64_t a = s0; a < s1; ++a) sum[a] = 0.0;
-    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-      const std::int64_t iStart = pairs.clusterStart(c);
-      const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
-      double acc[kTile][kTile] = {};
-      for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
-        const bool newton = t < pairs.newtonEnd(c);
-        const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
-        const std::int64_t window = w.first;
-        const int lo = w.lo, hi = w.hi;
-        double reaction[kTile] = {};
-        for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
-          const int i = std::countr_zero(bits);
-          const std::int64_t a = iStart + i;
-          const double xa = x0[a], ya = x1[a], za = z ? x2[a] : 0.0, ma = m[a];
-          double* const row = acc[i];
+#pragma omp parallel firstprivate(kernel)
+  {
+    const ClusterPairs::ChunkRange share =
+        pairs.threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::int64_t n = share.begin; n < share.end; ++n) {
+      const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(n)];
+      const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
+      const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
+      for (std::int64_t a = s0; a < s1; ++a) sum[a] = 0.0;
+      for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+        const std::int64_t iStart = pairs.clusterStart(c);
+        const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
+        double acc[kTile][kTile] = {};
+        for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+          const bool newton = t < pairs.newtonEnd(c);
+          const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
+          const std::int64_t window = w.first;
+          const int lo = w.lo, hi = w.hi;
+          double reaction[kTile] = {};
+          for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
+            const int i = std::countr_zero(bits);
+            const std::int64_t a = iStart + i;
+            const double xa = x0[a], ya = x1[a], za = z ? x2[a] : 0.0, ma = m[a];
+            double* const row = acc[i];
 #pragma omp simd simdlen(kTile)
-          for (std::int64_t k = 0; k < kTile; ++k) {
-            const std::int64_t b = window + k;
-            const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
-            const double dx = xa - x0[b], dy = ya - x1[b], dz = z ? za - x2[b] : 0.0;
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            // A select: W's polynomial far outside the support (padding) may overflow.
-            const double w = kernel.WInside(std::sqrt(r2));
-            const double inside = valid & (r2 < cut2) ? w : 0.0;
-            row[k] += m[b] * inside;
-            reaction[k] += ma * inside;
+            for (std::int64_t k = 0; k < kTile; ++k) {
+              const std::int64_t b = window + k;
+              const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
+              const double dx = xa - x0[b], dy = ya - x1[b], dz = z ? za - x2[b] : 0.0;
+              const double r2 = dx * dx + dy * dy + dz * dz;
+              // A select: W's polynomial far outside the support (padding) may overflow.
+              const double w = kernel.WInside(std::sqrt(r2));
+              const double inside = valid & (r2 < cut2) ? w : 0.0;
+              row[k] += m[b] * inside;
+              reaction[k] += ma * inside;
+            }
+          }
+          if (newton) {
+            for (int k = lo; k < hi; ++k) sum[window + k] += reaction[k];
           }
         }
-        if (newton) {
-          for (int k = lo; k < hi; ++k) sum[window + k] += reaction[k];
+        for (int i = 0; i < iLength; ++i) {
+          double s = 0.0;
+          for (int k = 0; k < kTile; ++k) s += acc[i][k];
+          sum[iStart + i] += s;
         }
-      }
-      for (int i = 0; i < iLength; ++i) {
-        double s = 0.0;
-        for (int k = 0; k < kTile; ++k) s += acc[i][k];
-        sum[iStart + i] += s;
       }
     }
   }

@@ -2,6 +2,8 @@
 // traversal of pair_loop_impl.h with the sums of M), or over an index list.
 #include "sph/gradient_correction.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -60,59 +62,62 @@ void sumMoments(const Kernel& kernel, const ClusterPairs& pairs, const double* c
   constexpr int kM = z ? 6 : 3;
   const double cut2 = kernel.support() * kernel.support();
   const double *x0 = x[0], *x1 = x[1], *x2 = z ? x[2] : nullptr;
-  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
-#pragma omp parallel for schedule(dynamic, 1) firstprivate(kernel)
-  for (std::int64_t n = 0; n < chunks; ++n) {
-    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(n)];
-    const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
-    const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
-    for (int c = 0; c < kM; ++c) std::fill(M[c] + s0, M[c] + s1, 0.0);
-    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-      const std::int64_t iStart = pairs.clusterStart(c);
-      const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
-      double acc[kM][kTile][kTile] = {};
-      for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
-        const bool newton = t < pairs.newtonEnd(c);
-        const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
-        const std::int64_t window = w.first;
-        const int lo = w.lo, hi = w.hi;
-        double reaction[kM][kTile] = {};
-        for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
-          const int i = std::countr_zero(bits);
-          const std::int64_t a = iStart + i;
-          const double xa = x0[a], ya = x1[a], za = z ? x2[a] : 0.0, Va = V[a];
+#pragma omp parallel firstprivate(kernel)
+  {
+    const ClusterPairs::ChunkRange share =
+        pairs.threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::int64_t n = share.begin; n < share.end; ++n) {
+      const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(n)];
+      const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
+      const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
+      for (int c = 0; c < kM; ++c) std::fill(M[c] + s0, M[c] + s1, 0.0);
+      for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+        const std::int64_t iStart = pairs.clusterStart(c);
+        const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
+        double acc[kM][kTile][kTile] = {};
+        for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+          const bool newton = t < pairs.newtonEnd(c);
+          const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
+          const std::int64_t window = w.first;
+          const int lo = w.lo, hi = w.hi;
+          double reaction[kM][kTile] = {};
+          for (unsigned bits = chunk.reach[t]; bits != 0; bits &= bits - 1) {
+            const int i = std::countr_zero(bits);
+            const std::int64_t a = iStart + i;
+            const double xa = x0[a], ya = x1[a], za = z ? x2[a] : 0.0, Va = V[a];
 #pragma omp simd simdlen(kTile)
-          for (std::int64_t k = 0; k < kTile; ++k) {
-            const std::int64_t b = window + k;
-            const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
-            const double dx = xa - x0[b], dy = ya - x1[b], dz = z ? za - x2[b] : 0.0;
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            // A select: the polynomial far outside the support (padding) may overflow.
-            const double F = kernel.gradFactorInside(std::sqrt(r2));
-            const double w = valid & (r2 < cut2) ? -F : 0.0;
-            const double wb = w * V[b], wa = w * Va;
-            const double xx = dx * dx, yy = dy * dy, xy = dx * dy;
-            acc[0][i][k] += wb * xx, acc[1][i][k] += wb * yy, acc[2][i][k] += wb * xy;
-            reaction[0][k] += wa * xx, reaction[1][k] += wa * yy, reaction[2][k] += wa * xy;
-            if constexpr (z) {
-              const double zz = dz * dz, xz = dx * dz, yz = dy * dz;
-              acc[3][i][k] += wb * zz, acc[4][i][k] += wb * xz, acc[5][i][k] += wb * yz;
-              reaction[3][k] += wa * zz, reaction[4][k] += wa * xz, reaction[5][k] += wa * yz;
+            for (std::int64_t k = 0; k < kTile; ++k) {
+              const std::int64_t b = window + k;
+              const bool valid = (k >= lo) & (k < hi) & (!newton | (b > a));
+              const double dx = xa - x0[b], dy = ya - x1[b], dz = z ? za - x2[b] : 0.0;
+              const double r2 = dx * dx + dy * dy + dz * dz;
+              // A select: the polynomial far outside the support (padding) may overflow.
+              const double F = kernel.gradFactorInside(std::sqrt(r2));
+              const double w = valid & (r2 < cut2) ? -F : 0.0;
+              const double wb = w * V[b], wa = w * Va;
+              const double xx = dx * dx, yy = dy * dy, xy = dx * dy;
+              acc[0][i][k] += wb * xx, acc[1][i][k] += wb * yy, acc[2][i][k] += wb * xy;
+              reaction[0][k] += wa * xx, reaction[1][k] += wa * yy, reaction[2][k] += wa * xy;
+              if constexpr (z) {
+                const double zz = dz * dz, xz = dx * dz, yz = dy * dz;
+                acc[3][i][k] += wb * zz, acc[4][i][k] += wb * xz, acc[5][i][k] += wb * yz;
+                reaction[3][k] += wa * zz, reaction[4][k] += wa * xz, reaction[5][k] += wa * yz;
+              }
+            }
+          }
+          if (newton) {
+            // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
+            for (int k = lo; k < hi; ++k) {
+              for (int m = 0; m < kM; ++m) M[m][window + k] += reaction[m][k];
             }
           }
         }
-        if (newton) {
-          // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
-          for (int k = lo; k < hi; ++k) {
-            for (int m = 0; m < kM; ++m) M[m][window + k] += reaction[m][k];
+        for (int m = 0; m < kM; ++m) {
+          for (int i = 0; i < iLength; ++i) {
+            double s = 0.0;
+            for (int k = 0; k < kTile; ++k) s += acc[m][i][k];
+            M[m][iStart + i] += s;
           }
-        }
-      }
-      for (int m = 0; m < kM; ++m) {
-        for (int i = 0; i < iLength; ++i) {
-          double s = 0.0;
-          for (int k = 0; k < kTile; ++k) s += acc[m][i][k];
-          M[m][iStart + i] += s;
         }
       }
     }

@@ -1,6 +1,8 @@
 #pragma once
 // The pair loop itself: its terms and its two traversals, included only by the translation
 // units that instantiate it (pair_loop_*.cpp, one per kernel and dimension).
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -413,24 +415,27 @@ void clusterLoop(const LoopData& d) {
   using Evaluator = PairTerms<Kernel, Terms>;
   constexpr bool density = Evaluator::density;
   constexpr bool energy = Evaluator::energy;
-  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
-#pragma omp parallel for schedule(dynamic, 1) firstprivate(terms)
-  for (std::int64_t k = 0; k < chunks; ++k) {
-    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(k)];
-    const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
-    const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
-    for (std::int64_t a = s0; a < s1; ++a) {
-      if constexpr (Evaluator::momentum) {
-        out.f0[a] = 0.0, out.f1[a] = 0.0;
-        if constexpr (z) out.f2[a] = 0.0;
+#pragma omp parallel firstprivate(terms)
+  {
+    const ClusterPairs::ChunkRange share =
+        pairs.threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::int64_t k = share.begin; k < share.end; ++k) {
+      const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(k)];
+      const std::int64_t s0 = pairs.clusterStart(chunk.firstCluster);
+      const std::int64_t s1 = pairs.clusterStart(chunk.endCluster);
+      for (std::int64_t a = s0; a < s1; ++a) {
+        if constexpr (Evaluator::momentum) {
+          out.f0[a] = 0.0, out.f1[a] = 0.0;
+          if constexpr (z) out.f2[a] = 0.0;
+        }
+        if constexpr (density) out.drho[a] = 0.0;
+        if constexpr (energy) out.de[a] = 0.0;
       }
-      if constexpr (density) out.drho[a] = 0.0;
-      if constexpr (energy) out.de[a] = 0.0;
+      for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+        terms.sumCluster(pairs, chunk, c, entries, out);
+      }
+      terms.storeSorted(d.P, order, s0, s1, out);
     }
-    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-      terms.sumCluster(pairs, chunk, c, entries, out);
-    }
-    terms.storeSorted(d.P, order, s0, s1, out);
   }
 }
 

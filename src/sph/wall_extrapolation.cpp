@@ -2,6 +2,8 @@
 // pair_loop_impl.h with the sums a wall needs, and only the tiles that pair a wall with fluid.
 #include "sph/wall_extrapolation.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -129,26 +131,29 @@ template <typename Kernel>
 void sumWallPairs(const Kernel& kernel, const ClusterPairs& pairs, const SortedArrays& S,
                   const WallExtrapolationArrays& A, std::int64_t entries) {
   const double cut2 = kernel.support() * kernel.support();
-  const std::int64_t chunks = static_cast<std::int64_t>(pairs.chunks().size());
-#pragma omp parallel for schedule(dynamic, 1) firstprivate(kernel)
-  for (std::int64_t m = 0; m < chunks; ++m) {
-    const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(m)];
-    for (const std::uint32_t c : A.activeClusters[static_cast<size_t>(m)]) {
-      const std::int64_t iStart = pairs.clusterStart(c);
-      const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
-      double acc[kSums][kTile][kTile] = {};
-      for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
-        const std::uint32_t j = chunk.tiles[t];
-        // Tiles without walls or without fluid add nothing (their j-cluster is not gathered).
-        if (!wallFluidTile(A.hasWall, A.hasFluid, c, j)) continue;
-        const ClusterPairs::Window w = pairs.window(j, entries);
-        wallTile(kernel, cut2, S, iStart, chunk.reach[t], w, t < pairs.newtonEnd(c), acc);
-      }
-      for (int s = 0; s < kSums; ++s) {
-        for (int i = 0; i < iLength; ++i) {
-          double total = 0.0;
-          for (int k = 0; k < kTile; ++k) total += acc[s][i][k];
-          S.sum[s][iStart + i] += total;
+#pragma omp parallel firstprivate(kernel)
+  {
+    const ClusterPairs::ChunkRange share =
+        pairs.threadChunks(omp_get_thread_num(), omp_get_num_threads());
+    for (std::int64_t m = share.begin; m < share.end; ++m) {
+      const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(m)];
+      for (const std::uint32_t c : A.activeClusters[static_cast<size_t>(m)]) {
+        const std::int64_t iStart = pairs.clusterStart(c);
+        const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
+        double acc[kSums][kTile][kTile] = {};
+        for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+          const std::uint32_t j = chunk.tiles[t];
+          // Tiles without walls or without fluid add nothing (their j-cluster is not gathered).
+          if (!wallFluidTile(A.hasWall, A.hasFluid, c, j)) continue;
+          const ClusterPairs::Window w = pairs.window(j, entries);
+          wallTile(kernel, cut2, S, iStart, chunk.reach[t], w, t < pairs.newtonEnd(c), acc);
+        }
+        for (int s = 0; s < kSums; ++s) {
+          for (int i = 0; i < iLength; ++i) {
+            double total = 0.0;
+            for (int k = 0; k < kTile; ++k) total += acc[s][i][k];
+            S.sum[s][iStart + i] += total;
+          }
         }
       }
     }
