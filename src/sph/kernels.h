@@ -64,7 +64,9 @@ struct WendlandKernel {
     return norm * t2 * t2 * (2.0 * q + 1.0);
   }
   double gradFactorInside(double r) const {
-    const double t = 1.0 - 0.5 * (r * invH);
+    // One multiply-add for t (0.5/h folds into a constant): the pair loop is bound by its
+    // multiplications.
+    const double t = 1.0 - r * (0.5 * invH);
     return -5.0 * norm * invH * invH * t * t * t;
   }
 };

@@ -220,26 +220,27 @@ class PairTerms {
           s0[k] += mb * p.s0, s1[k] += mb * p.s1;
           if constexpr (z) s2[k] += mb * p.s2;
         }
-        double rhoA = 0.0, rhoB = 0.0;
-        if constexpr (byMass) rhoA += mb * p.densityByMass, rhoB += ca.mass * p.densityByMass;
-        if constexpr (byVolume) {
-          rhoA += p.densityByVolume * volume[b], rhoB -= p.densityByVolume * ca.volume;
-        }
-        if constexpr (density) sRho[k] += rhoA;
+        // Each piece straight into its sum: one multiply-add (the loop is bound by its
+        // multiplications).
+        if constexpr (byMass) sRho[k] += mb * p.densityByMass;
+        if constexpr (byVolume) sRho[k] += p.densityByVolume * volume[b];
         if constexpr (energy) sE[k] += mb * p.energyA;
         if constexpr (Newton) {
           if constexpr (momentum) {
             r0[k] -= ca.mass * p.s0, r1[k] -= ca.mass * p.s1;
             if constexpr (z) r2[k] -= ca.mass * p.s2;
           }
-          if constexpr (density) rRho[k] += rhoB;
+          if constexpr (byMass) rRho[k] += ca.mass * p.densityByMass;
+          if constexpr (byVolume) rRho[k] -= p.densityByVolume * ca.volume;
           if constexpr (energy) rE[k] += ca.mass * p.energyB;
         }
       }
     }
     if constexpr (Newton) {
       // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
-      for (int k = lo; k < hi; ++k) {
+      // A full cluster, nearly every one, as one vector per field (a loop from lo to hi is
+      // compiled with remainders).
+      const auto addReactions = [&](std::int64_t k) {
         const std::int64_t b = window + k;
         if constexpr (momentum) {
           out.f0[b] += r0[k], out.f1[b] += r1[k];
@@ -247,6 +248,12 @@ class PairTerms {
         }
         if constexpr (density) out.drho[b] += rRho[k];
         if constexpr (energy) out.de[b] += rE[k];
+      };
+      if (lo == 0 && hi == kTile) {
+#pragma omp simd simdlen(kTile)
+        for (std::int64_t k = 0; k < kTile; ++k) addReactions(k);
+      } else {
+        for (std::int64_t k = lo; k < hi; ++k) addReactions(k);
       }
     }
   }

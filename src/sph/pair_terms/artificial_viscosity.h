@@ -29,8 +29,10 @@ struct ArtificialViscosityTermOf : PairTermBase {
   [[gnu::always_inline]] void scalar(PairLane& l, const Kernel&) const {
     const double D = l.r2 + eta2;
     const double c = LocalSoundSpeed ? linear * (l.cA + l.cB) : linear;
+    // In this order it takes the fewest multiplications (2c and 2β h² fold into constants),
+    // which set the pair loop's pace.
     const double candidate =
-        2.0 * (c * l.vr * D + quadratic * l.vr * l.vr) / (D * D * (l.rhoA + l.rhoB));
+        l.vr * (2.0 * c * D + 2.0 * quadratic * l.vr) / (D * D * (l.rhoA + l.rhoB));
     // Added, not set: the other form, off, adds an exact zero after this one.
     const double Pi = l.vr < 0.0 ? candidate : 0.0;
     l.Pi += Pi;
