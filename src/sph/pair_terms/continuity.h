@@ -11,11 +11,11 @@ struct ContinuityTerm : PairTermBase {
   static constexpr TermWrites kWrites{.densityByMass = true};
   static bool active(const PairTermSource& s) { return s.config.continuity; }
 
-  double on;  // 1, or 0 when off
+  double on;  // 1, or 0 when off: a select rather than a factor, to spare a multiplication
   ContinuityTerm(const PairTermSource&, bool active) : on(active ? 1.0 : 0.0) {}
   template <typename Kernel>
   [[gnu::always_inline]] void rates(PairLane& l, const Kernel&) const {
-    l.densityByMass = on * l.F * l.vg;
+    l.densityByMass = on > 0.0 ? l.F * l.vg : 0.0;
   }
 };
 
