@@ -178,10 +178,10 @@ void Runner::step(RunContext& context, bool output) {
   }
   // Positions change only in initialIntegrate and postIntegrate: check them before they are
   // binned.
-  agreeOnFailure(comm, [&] { checkFinite(system_, config_.evolveEnergy); });
   bool lost = false;
   agreeOnFailure(comm, [&] {
-    lost = removeLostParticles(system_, [this] { rollback_.saveWhole(system_.particles); });
+    lost = checkMovedParticles(system_, config_.evolveEnergy,
+                               [this] { rollback_.saveWhole(system_.particles); });
   });
   // A rebuild on several ranks hands particles between them, which the reordering of the
   // saved state cannot follow: the whole store is saved instead.

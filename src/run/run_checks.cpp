@@ -82,22 +82,39 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
   }
 }
 
-void checkFinite(const System& system, bool energy) {
+namespace {
+// What one pass over the owned particles finds: the sum of every position, velocity, density
+// (and energy) component, finite exactly when each is (short of an overflow of finite values,
+// which the scan of reportNonFinite then reports as nothing), and how many particles lie
+// outside a fixed face of the box (with `faces`).
+struct ParticleScan {
+  double sum = 0.0;
+  std::int64_t outside = 0;
+};
+
+// All of it in one parallel region, since each region costs every thread a barrier.
+ParticleScan scanParticles(const System& system, bool energy, bool faces) {
   const Particles& P = system.particles;
-  // One vectorised sum first: it is finite exactly when every term is (short of an overflow
-  // of finite values, which the scan below then reports as nothing). Only then look for the
-  // particle.
-  // All of it in one parallel region, since each region costs every thread a barrier.
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
   double sum = 0.0;
-#pragma omp parallel reduction(+ : sum)
+  std::int64_t outside = 0;
+#pragma omp parallel reduction(+ : sum, outside)
   {
     const IndexShare share = threadShare(n);
     for (int d = 0; d < P.dimension(); ++d) {
       const double* x = P.x.component(d).data();
       const double* v = P.v.component(d).data();
+      if (faces && system.box.boundary[d] == BoundaryKind::Fixed) {
+        const double lo = system.box.lo[d], hi = system.box.hi[d];
+#pragma omp simd reduction(+ : sum, outside)
+        for (std::int64_t i = share.begin; i < share.end; ++i) {
+          sum += x[i] + v[i];
+          outside += !(x[i] >= lo && x[i] < hi);
+        }
+      } else {
 #pragma omp simd reduction(+ : sum)
-      for (std::int64_t i = share.begin; i < share.end; ++i) sum += x[i] + v[i];
+        for (std::int64_t i = share.begin; i < share.end; ++i) sum += x[i] + v[i];
+      }
     }
     const double* rho = P.rho.data();
 #pragma omp simd reduction(+ : sum)
@@ -108,7 +125,12 @@ void checkFinite(const System& system, bool energy) {
       for (std::int64_t i = share.begin; i < share.end; ++i) sum += e[i];
     }
   }
-  if (std::isfinite(sum)) return;
+  return {sum, outside};
+}
+
+// Only after the sum was not finite: the particle and the quantity.
+void reportNonFinite(const System& system, bool energy) {
+  const Particles& P = system.particles;
   const auto nonFinite = [&](size_t i, const char* what, const Vec3& value) {
     throw RunError(
         fmt::format("step {}: particle {} has a non-finite {} ({}, {}, {}); the run "
@@ -131,23 +153,9 @@ void checkFinite(const System& system, bool energy) {
   }
 }
 
-bool removeLostParticles(System& system, const std::function<void()>& beforeRemoval) {
+// Only after some particle was counted outside: the error, or the removal.
+bool removeOutside(System& system, const std::function<void()>& beforeRemoval) {
   Particles& P = system.particles;
-  // A parallel count first; the particle-by-particle pass below only when one is out.
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  std::int64_t outside = 0;
-#pragma omp parallel reduction(+ : outside)
-  {
-    const IndexShare share = threadShare(n);
-    for (int d = 0; d < system.dimension; ++d) {
-      if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
-      const double lo = system.box.lo[d], hi = system.box.hi[d];
-      const double* x = P.x.component(d).data();
-#pragma omp simd reduction(+ : outside)
-      for (std::int64_t i = share.begin; i < share.end; ++i) outside += !(x[i] >= lo && x[i] < hi);
-    }
-  }
-  if (outside == 0) return false;
   std::vector<bool> lost;
   for (int d = 0; d < system.dimension; ++d) {
     if (system.box.boundary[d] != BoundaryKind::Fixed) continue;
@@ -172,6 +180,17 @@ bool removeLostParticles(System& system, const std::function<void()>& beforeRemo
   P.removeOwned(lost);
   system.lostParticles += static_cast<std::int64_t>(count);
   return true;
+}
+}  // namespace
+
+void checkFinite(const System& system, bool energy) {
+  if (!std::isfinite(scanParticles(system, energy, false).sum)) reportNonFinite(system, energy);
+}
+
+bool checkMovedParticles(System& system, bool energy, const std::function<void()>& beforeRemoval) {
+  const ParticleScan scan = scanParticles(system, energy, true);
+  if (!std::isfinite(scan.sum)) reportNonFinite(system, energy);
+  return scan.outside > 0 && removeOutside(system, beforeRemoval);
 }
 
 }  // namespace sph

@@ -22,9 +22,11 @@ double resolveDeltaP(const System& system);
 // number, are a RunError naming the step, the particle and the quantity.
 void checkFinite(const System& system, bool energy);
 
-// Particles that left a fixed boundary are a RunError naming the particle and the face, or
-// are removed and counted under thermo_modify lost ignore; returns true when particles were
-// removed (the neighbour list must be rebuilt); `beforeRemoval` is called just before.
-bool removeLostParticles(System& system, const std::function<void()>& beforeRemoval = {});
+// After a move, in one pass over the particles: checkFinite, then particles that left a fixed
+// boundary are a RunError naming the particle and the face, or are removed and counted under
+// thermo_modify lost ignore; returns true when particles were removed (the neighbour list must
+// be rebuilt); `beforeRemoval` is called just before.
+bool checkMovedParticles(System& system, bool energy,
+                         const std::function<void()>& beforeRemoval = {});
 
 }  // namespace sph

@@ -344,19 +344,26 @@ class PairTerms {
   void storeSorted(Particles& P, const std::uint32_t* order, std::int64_t s0, std::int64_t s1,
                    const Reactions& s) const {
     const size_t owned = P.owned();
+    // Through the components' pointers: a Vec3 through the field's accessor goes by the
+    // stack and a test of the dimension per particle.
+    const auto f = P.f.pointers();
+    double *const f0 = f[0], *const f1 = f[1], *const f2 = f[2];
+    double *const drho = P.drho.data(), *const de = P.de.data();
     for (std::int64_t a = s0; a < s1; ++a) {
       const size_t i = order[a];
       if (i >= owned) continue;
       if constexpr (momentum) {
-        P.f[i] = mass[a] * Vec3(s.f0[a], s.f1[a], z ? s.f2[a] : 0.0);
+        f0[i] = mass[a] * s.f0[a], f1[i] = mass[a] * s.f1[a];
+        if constexpr (z) f2[i] = mass[a] * s.f2[a];
       } else {
-        P.f[i] = Vec3::Zero();
+        f0[i] = 0.0, f1[i] = 0.0;
+        if constexpr (z) f2[i] = 0.0;
       }
       if constexpr (density) {
-        if (storeDensity) P.drho[i] = s.drho[a];
+        if (storeDensity) drho[i] = s.drho[a];
       }
       if constexpr (energy) {
-        if (storeEnergy) P.de[i] = s.de[a];
+        if (storeEnergy) de[i] = s.de[a];
       }
     }
   }
