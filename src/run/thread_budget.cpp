@@ -20,8 +20,10 @@ namespace {
 constexpr std::chrono::milliseconds kInterval{200};
 // A timing trial of one thread count: long enough for a few dozen short steps.
 constexpr std::chrono::milliseconds kTrial{100};
-// Steps longer than this gain from every thread whatever the barriers cost: no timing trial.
-constexpr double kShortStepSeconds = 5e-3;
+// Steps longer than this gain from every thread whatever the barriers cost: no timing trial
+// (a trial runs a tenth of a second on one thread). Scenes of 2 000 particles and more, whose
+// steps take a tenth of this or more, gained from a second thread (share/bench/README.md).
+constexpr double kShortStepSeconds = 1e-3;
 // Trials between trials of one thread against the cap (5 s).
 constexpr int kSettledTrials = 50;
 
