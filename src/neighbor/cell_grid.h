@@ -24,9 +24,21 @@ class CellGrid {
   // The cell column of coordinate `value` in direction d, clamped to the grid.
   int cellOf(double value, int d) const;
   std::int64_t index(int cx, int cy, int cz) const {
-    return (static_cast<std::int64_t>(cz) * dims_[1] + cy) * dims_[0] + cx;
+    return static_cast<std::int64_t>(column(cy, cz)) * dims_[0] + cx;
   }
   const std::array<int, 3>& dims() const { return dims_; }
+  // The columns (the runs of cells along x) are numbered 0 .. dims[1] dims[2] - 1 in the
+  // order the sort keeps them: in 2D by y; in 3D along a Hilbert curve over (y, z), so that any
+  // run of consecutive columns (a chunk of ClusterPairs) is a compact bundle rather than a thin
+  // slab, and few of its pairs cross to another run.
+  std::uint32_t column(int cy, int cz) const {
+    return columnRank_[static_cast<size_t>(cz) * dims_[1] + cy];
+  }
+  // The cell (y, z) of column k.
+  std::array<int, 2> columnCell(std::uint32_t k) const {
+    const std::uint32_t at = columnAt_[k];
+    return {static_cast<int>(at % dims_[1]), static_cast<int>(at / dims_[1])};
+  }
   // The lower face of cell column c in direction d, and the cells' width there.
   double cellLo(int c, int d) const { return lo_[d] + c / invCell_[d]; }
   double cellWidth(int d) const { return 1.0 / invCell_[d]; }
@@ -34,10 +46,14 @@ class CellGrid {
   const std::vector<std::uint32_t>& order() const { return order_; }
 
  private:
+  void numberColumns(int dimension);
+
   Vec3 lo_ = Vec3::Zero();
   Vec3 invCell_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
   std::vector<std::uint32_t> start_, order_;
+  // columnRank_[z dims[1] + y]: the column's number; columnAt_ the inverse.
+  std::vector<std::uint32_t> columnRank_{0}, columnAt_{0};
 };
 
 }  // namespace sph

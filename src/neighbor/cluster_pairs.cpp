@@ -129,8 +129,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
     chunk.tiles.clear(), chunk.reach.clear(), chunk.rows = 0;
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       const Bounds& box = bounds[c];
-      const int y = static_cast<int>(columnOf[c] % dims[1]);
-      const int z = static_cast<int>(columnOf[c] / dims[1]);
+      const auto [y, z] = grid.columnCell(columnOf[c]);
       const int b0 = grid.cellOf(box.lo[0] - cutoff, 0), b1 = grid.cellOf(box.hi[0] + cutoff, 0);
       const std::uint32_t iLength = clusterStart_[c + 1] - clusterStart_[c];
       tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
@@ -144,7 +143,7 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
               cut2) {
             continue;
           }
-          const size_t column = static_cast<size_t>(cz) * dims[1] + cy;
+          const size_t column = grid.column(cy, cz);
           const std::uint32_t first = start[grid.index(b0, cy, cz)];
           const std::uint32_t last = start[grid.index(b1, cy, cz) + 1];
           if (first == last) continue;
