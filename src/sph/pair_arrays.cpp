@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/thread_share.h"
+
 namespace sph {
 
 namespace {
@@ -75,23 +77,60 @@ void PairArrays::pack(const Particles& P, int dimension, const Needs& needs,
     view.halfL[c] = field.data();
   }
   const std::uint32_t* from = order ? order->data() : nullptr;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const size_t i = from ? from[k] : static_cast<size_t>(k);
-    const double r = P.rho[i], p = P.p[i], inverseRho2 = 1.0 / (r * r);
+  // Plain pointers and one loop per array, so that each vectorises (in the particles' order;
+  // through `from`, gathers); all in one parallel region.
+  const double *const rhoP = P.rho.data(), *const pP = P.p.data(), *const massP = P.mass.data(),
+                      *const cP = P.soundSpeed.data(), *const eP = P.e.data();
+  double* const pr = pOverRho2.data();
+  const double offset = needs.pressureOffset, epsilon = needs.tensileEpsilon;
+#pragma omp parallel
+  {
+    const IndexShare share = threadShare(n);
+    const auto each = [&](auto&& f) {
+      if (from) {
+        for (std::int64_t k = share.begin; k < share.end; ++k) f(k, from[k]);
+      } else {
+#pragma omp simd
+        for (std::int64_t k = share.begin; k < share.end; ++k) f(k, k);
+      }
+    };
     if (!inPlace) {
       for (int d = 0; d < dimension; ++d) {
-        x[d][k] = px[d][i];
-        if (needs.velocity) v[d][k] = pv[d][i];
+        double* const to = x[d].data();
+        const double* const in = px[d];
+        each([&](std::int64_t k, std::int64_t i) { to[k] = in[i]; });
+        if (needs.velocity) {
+          double* const toV = v[d].data();
+          const double* const inV = pv[d];
+          each([&](std::int64_t k, std::int64_t i) { toV[k] = inV[i]; });
+        }
       }
-      rho[k] = r;
-      mass[k] = P.mass[i];
-      if (needs.soundSpeed) soundSpeed[k] = P.soundSpeed[i];
-      if (needs.internalEnergy) e[k] = P.e[i];
+      double *const toRho = rho.data(), *const toMass = mass.data();
+      each([&](std::int64_t k, std::int64_t i) { toRho[k] = rhoP[i], toMass[k] = massP[i]; });
+      if (needs.soundSpeed) {
+        double* const to = soundSpeed.data();
+        each([&](std::int64_t k, std::int64_t i) { to[k] = cP[i]; });
+      }
+      if (needs.internalEnergy) {
+        double* const to = e.data();
+        each([&](std::int64_t k, std::int64_t i) { to[k] = eP[i]; });
+      }
     }
-    pOverRho2[k] = p * inverseRho2 + needs.pressureOffset;
-    if (needs.tensile) tensileR[k] = p < 0.0 ? -needs.tensileEpsilon * p * inverseRho2 : 0.0;
-    if (needs.volume) volume[k] = P.mass[i] / r;
+    each([&](std::int64_t k, std::int64_t i) {
+      const double r = rhoP[i];
+      pr[k] = pP[i] * (1.0 / (r * r)) + offset;
+    });
+    if (needs.tensile) {
+      double* const R = tensileR.data();
+      each([&](std::int64_t k, std::int64_t i) {
+        const double r = rhoP[i], p = pP[i];
+        R[k] = p < 0.0 ? -epsilon * p * (1.0 / (r * r)) : 0.0;
+      });
+    }
+    if (needs.volume) {
+      double* const V = volume.data();
+      each([&](std::int64_t k, std::int64_t i) { V[k] = massP[i] / rhoP[i]; });
+    }
   }
 }
 
