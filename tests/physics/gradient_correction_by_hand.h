@@ -14,18 +14,31 @@
 namespace sph::test {
 
 // M_a = −Σ_b V_b F_ab x_ab x_abᵀ over every particle b ≠ a (owned and ghosts) within 2h,
-// V_b = m_b/ρ_b, in the scene's dimensions (z's row and column the identity's in 2D).
+// V_b = m_b/ρ_b, in the scene's dimensions (z's row and column the identity's in 2D). In plain
+// doubles and only within 2h: the tests' code runs at -O0 in the sanitizer build, where an
+// Eigen expression per pair of this all-pairs sum took most of a minute.
 inline Eigen::Matrix3d momentMatrix(const Particles& P, size_t a, KernelKind kernel, int dimension,
                                     double h) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  double m[3][3] = {};
+  const double reach2 = 4.0 * h * h;
+  const auto x = P.x.pointers();
   withKernel(kernel, dimension, h, [&](const auto& k) {
     for (size_t b = 0; b < P.size(); ++b) {
       if (b == a) continue;
-      Eigen::Vector3d x = P.x[a] - P.x[b];
-      if (dimension == 2) x.z() = 0.0;
-      M -= P.mass[b] / P.rho[b] * k.gradFactor(x.norm()) * x * x.transpose();
+      double d[3] = {x[0][a] - x[0][b], x[1][a] - x[1][b],
+                     dimension == 3 ? x[2][a] - x[2][b] : 0.0};
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= reach2) continue;
+      const double w = P.mass[b] / P.rho[b] * k.gradFactor(std::sqrt(r2));
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] -= w * d[i] * d[j];
+      }
     }
   });
+  Eigen::Matrix3d M;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) M(i, j) = m[i][j];
+  }
   if (dimension == 2) M(2, 2) = 1.0;
   return M;
 }

@@ -56,19 +56,25 @@ std::vector<Eigen::Matrix3d> loopCorrections(Particles P, const PairSphParams& p
 }
 
 // The corrected gradient Σ_b V_b (φ_b − φ_a) L_a ∇_a W_ab of φ = β·x at particle a, over every
-// other particle.
+// other particle within 2h (in plain doubles, as momentMatrix).
 Eigen::Vector3d correctedGradient(const Particles& P, size_t a, const Eigen::Matrix3d& L,
                                   const Eigen::Vector3d& beta, KernelKind kernel, int dimension) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double sum[3] = {};
+  const double reach2 = 4.0 * kH * kH;
+  const auto x = P.x.pointers();
   withKernel(kernel, dimension, kH, [&](const auto& k) {
     for (size_t b = 0; b < P.size(); ++b) {
       if (b == a) continue;
-      const Eigen::Vector3d x = P.x[a] - P.x[b];
-      const double phiBA = -beta.dot(x);
-      sum += P.mass[b] / P.rho[b] * phiBA * k.gradFactor(x.norm()) * x;
+      const double d[3] = {x[0][a] - x[0][b], x[1][a] - x[1][b],
+                           dimension == 3 ? x[2][a] - x[2][b] : 0.0};
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= reach2) continue;
+      const double phiBA = -(beta[0] * d[0] + beta[1] * d[1] + beta[2] * d[2]);
+      const double w = P.mass[b] / P.rho[b] * phiBA * k.gradFactor(std::sqrt(r2));
+      for (int i = 0; i < 3; ++i) sum[i] += w * d[i];
     }
   });
-  return L * sum;
+  return L * Eigen::Vector3d(sum[0], sum[1], sum[2]);
 }
 
 const Eigen::Vector3d kBeta(3.0, -2.0, 0.5);

@@ -19,14 +19,19 @@ using namespace sph;
 using sph::test::ValidationRun;
 
 namespace {
+// Under AddressSanitizer the scene runs to T = 3, through the impact, and only its stability
+// and the impact's time are checked (the Release suite checks the gauge to T = 8).
+constexpr double kEnd = test::kSanitized ? 3.0 : 8.0;
+
 struct GaugeMetrics {
-  double meanError, impact, plateau;
+  double meanError, impact, plateau;  // the first and last NaN when the run ends at T = 3
 };
 
-// Runs the case at N = 20 with `settings`, checks that it stayed stable and returns the
-// gauge's metrics against the experiment.
+// Runs the case at N = 20 with `settings` to T = kEnd, checks that it stayed stable and returns
+// the gauge's metrics against the experiment.
 GaugeMetrics runBuchner(const std::string& settings) {
-  ValidationRun run("buchner", "variable N index 20\n" + settings);
+  ValidationRun run("buchner", std::string("variable N index 20\n") +
+                                   (test::kSanitized ? "variable T_end index 3\n" : "") + settings);
   const std::string& out = run.out();
   INFO(run.error().value_or(""));
   REQUIRE_FALSE(run.error());
@@ -41,8 +46,8 @@ GaugeMetrics runBuchner(const std::string& settings) {
       T.push_back(a), p.push_back(b), ke.push_back(c);
     }
   }
-  REQUIRE(T.size() > 700);
-  CHECK(T.back() == Approx(8.0).margin(0.01));
+  REQUIRE(T.size() > 85 * kEnd);
+  CHECK(T.back() == Approx(kEnd).margin(0.01));
 
   // Stability: every particle finite and inside the tank, density near rho0, energy bounded.
   const System& s = run.system();
@@ -72,6 +77,11 @@ GaugeMetrics runBuchner(const std::string& settings) {
     }
     return sum / n;
   };
+  double impact = 0;
+  for (size_t i = 0; i < T.size() && impact == 0; ++i) {
+    if (T[i] > 1 && averaged(T[i]) > 0.2) impact = T[i];
+  }
+  if (test::kSanitized) return {std::nan(""), impact, std::nan("")};
   const test::ReferenceTable exp(SPH_SOURCE_DIR
                                  "/share/reference/dambreak2d_pressure_buchner2002_P1.csv");
   const auto& te = exp.column("T_t_sqrt_g_over_H");
@@ -83,10 +93,9 @@ GaugeMetrics runBuchner(const std::string& settings) {
     meanError += std::abs(averaged(te[i]) - pe[i]), ++compared;
   }
   meanError /= compared;
-  double impact = 0, plateau = 0;
+  double plateau = 0;
   int plateauSamples = 0;
   for (size_t i = 0; i < T.size(); ++i) {
-    if (impact == 0 && T[i] > 1 && averaged(T[i]) > 0.2) impact = T[i];
     if (T[i] >= 3.5 && T[i] <= 5.0) plateau += p[i], ++plateauSamples;
   }
   plateau /= plateauSamples;
@@ -100,8 +109,9 @@ TEST_CASE("Buchner dam break: wall pressure, and stability through the impact at
   const GaugeMetrics m = runBuchner("");
   INFO("mean |p - p_exp| " << m.meanError << ", impact at T = " << m.impact << ", plateau "
                            << m.plateau);
-  CHECK(m.meanError < 0.29);
   CHECK(std::abs(m.impact - 2.51) < 0.15);
+  if (test::kSanitized) return;
+  CHECK(m.meanError < 0.29);
   CHECK(std::abs(m.plateau - 0.543) < 0.13);
 }
 
@@ -112,7 +122,8 @@ TEST_CASE("Buchner dam break with walls of the fluid's pressure (Adami et al. 20
   const GaugeMetrics m = runBuchner("variable wall index adami\n");
   INFO("mean |p - p_exp| " << m.meanError << ", impact at T = " << m.impact << ", plateau "
                            << m.plateau);
-  CHECK(m.meanError < 0.15);
   CHECK(std::abs(m.impact - 2.51) < 0.15);
+  if (test::kSanitized) return;
+  CHECK(m.meanError < 0.15);
   CHECK(std::abs(m.plateau - 0.543) < 0.054);
 }

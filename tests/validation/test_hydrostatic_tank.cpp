@@ -199,6 +199,12 @@ TEST_CASE("Hydrostatic tank at h = 1.3 dx with the kernel gradient correction",
   // From the hydrostatic start the correction removes the lattice sum's error: without it the
   // slope is 2.8 % steep and the bottom row 2.5 % high (2.2 % and 2.0 % against the Tait
   // column); with it, measured 0.57 % and 0.47 % (0.041 % and 0.0076 %).
+  // Under AddressSanitizer one start, for 5.5 t_ref, and only that nothing is lost: the loops
+  // are those of the full runs (the Release suite checks the pressures).
+  if (test::kSanitized) {
+    CHECK(runTank(20, 5.5, "fourtakas", "uniform", 1.3, "dynamic", "yes").lost == 0);
+    return;
+  }
   const Tank settled = runTank(20, 10, "fourtakas", "hydrostatic", 1.3, "dynamic", "yes");
   INFO("hydrostatic start: error " << settled.error << ", against the Tait column "
                                    << settled.errorExact << ", slope " << settled.slope

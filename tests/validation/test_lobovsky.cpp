@@ -33,11 +33,7 @@ namespace {
 // Under AddressSanitizer a run to T = 7 takes about 4 minutes; there the scene runs through its
 // first 0.5 in T only (the collapse, every 3D code path of the scene), with the stability
 // checks, and the Release suite checks the gauges.
-#ifdef __SANITIZE_ADDRESS__
-constexpr bool kFullRun = false;
-#else
-constexpr bool kFullRun = true;
-#endif
+constexpr bool kFullRun = !test::kSanitized;
 
 struct LobovskyMetrics {
   double error;    // the mean over P1, P3, P4 of the mean |p - p_exp| over 2.4 <= T <= 7

@@ -10,6 +10,14 @@
 
 namespace sph::test {
 
+// Built with AddressSanitizer (scripts/test-sanitized), the longest validation runs stop early:
+// there they check their code paths and stability, and the Release suite checks their errors.
+#ifdef __SANITIZE_ADDRESS__
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 // Runs share/validation/CASE/CASE.sph in-process as a user would, after `settings` (lines such as
 // "variable N index 20\n": index variables defined first win over the script's defaults), with
 // its output (the script's variable out) in a fresh temporary folder /tmp/sph-CASE-XXXXXX (with
