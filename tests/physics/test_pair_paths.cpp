@@ -176,8 +176,14 @@ TEST_CASE("every compiled combination of terms, and the generic loop, gives the 
 TEST_CASE("each compiled loop equals the generic loop on a patch of particles", "[physics][pair]") {
   for (int dimension : {2, 3}) {
     // A jittered lattice, sorted as a run sorts it, so that the cluster traversal sums in
-    // place.
-    Particles patch = test::randomPatch(dimension, dimension == 2 ? 40 : 12, kH / 1.3, 3);
+    // place; smaller under AddressSanitizer, where the instrumented loops take 20 s at full
+    // size (the same paths either way).
+#ifdef __SANITIZE_ADDRESS__
+    const int perSide = dimension == 2 ? 24 : 8;
+#else
+    const int perSide = dimension == 2 ? 40 : 12;
+#endif
+    Particles patch = test::randomPatch(dimension, perSide, kH / 1.3, 3);
     for (size_t a = 0; a < patch.owned(); ++a) {
       patch.drho[a] = patch.de[a] = kSentinel;
       patch.e[a] = 1.0 + 0.5 * std::sin(3.0 * static_cast<double>(a));

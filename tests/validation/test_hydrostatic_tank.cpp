@@ -141,6 +141,11 @@ TEST_CASE("Hydrostatic tank: pressure against rho0 g (H - y) at N = 20 after 10 
 
 TEST_CASE("Hydrostatic tank with walls of the water's pressure (Adami et al. 2012) at N = 20",
           "[validation][hydrostatic][walls]") {
+  // Under AddressSanitizer the adami walls alone for 5.5 t_ref, and only that nothing is lost.
+  if (test::kSanitized) {
+    CHECK(runTank(20, 5.5, "none", "hydrostatic", 2.0, "adami").lost == 0);
+    return;
+  }
   const Tank dynamic = runTank(20, 10);
   const Tank adami = runTank(20, 10, "none", "hydrostatic", 2.0, "adami");
   INFO("bottom wall rows: " << dynamic.wallError << " (own continuity density), " << adami.wallError
@@ -171,6 +176,11 @@ TEST_CASE("Hydrostatic tank for 100 t_ref at N = 10: KE floor, no loss, density,
 
 TEST_CASE("Hydrostatic tank with delta-SPH: the hydrostatic correction keeps the column at rest",
           "[validation][hydrostatic]") {
+  // Under AddressSanitizer the corrected term alone for 5.5 t_ref, and only that nothing is lost.
+  if (test::kSanitized) {
+    CHECK(runTank(20, 5.5, "fourtakas").lost == 0);
+    return;
+  }
   const Tank molteni = runTank(20, 10, "molteni");
   const Tank fourtakas = runTank(20, 10, "fourtakas");
   INFO("Molteni: error " << molteni.error << ", against the Tait column " << molteni.errorExact

@@ -9,6 +9,8 @@
 // rate of (1/2) ln KE over t <= ln 2 / (2 pi) off by 4.8 % (1.0 % without shifting: a strong
 // shift costs some accuracy at the start), and the L1 velocity error at t = 2 is 0.052 of the
 // exact max speed (0.202 without shifting).
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -42,7 +44,11 @@ double slope(const std::vector<double>& t, const std::vector<double>& y) {
 
 TEST_CASE("Taylor-Green vortex, Re = 100: decay rate and L1 velocity error at N = 25",
           "[validation][taylor_green]") {
-  ValidationRun run("taylor_green", "variable N index 25\n");
+  // Under AddressSanitizer to t = 0.5, with the early decay and the velocity error checked (the
+  // decay rate over the whole run in the Release suite).
+  const double tend = test::kSanitized ? 0.5 : 2.0;
+  ValidationRun run("taylor_green",
+                    fmt::format("variable N index 25\nvariable tend index {}\n", tend));
   const std::string& out = run.out();
   INFO(run.error().value_or(""));
   REQUIRE_FALSE(run.error());
@@ -101,8 +107,9 @@ TEST_CASE("Taylor-Green vortex, Re = 100: decay rate and L1 velocity error at N 
   INFO("decay-rate error " << rateError << ", early KE rate error " << earlyError << ", L1_u " << l1
                            << " at t = " << system.time);
   CHECK(P.owned() == 625);
-  CHECK(system.time == Approx(2.0).margin(1e-3));
+  CHECK(system.time == Approx(tend).margin(1e-3));
   CHECK(earlyError < 0.056);
-  CHECK(rateError < 0.04);
   CHECK(l1 < 0.06);
+  if (test::kSanitized) return;
+  CHECK(rateError < 0.04);
 }
