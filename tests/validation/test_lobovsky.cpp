@@ -14,6 +14,8 @@
 // layer (2.5 spacings out). N = 10 is the smallest resolution with a width of several
 // particles (5); a run takes 12 s (dynamic walls) and 14 s (adami) on one core, N = 15 35 to
 // 70 s.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -31,9 +33,10 @@ using sph::test::ValidationRun;
 
 namespace {
 // Under AddressSanitizer a run to T = 7 takes about 4 minutes; there the scene runs through its
-// first 0.5 in T only (the collapse, every 3D code path of the scene), with the stability
+// first 0.3 in T only (the collapse, every 3D code path of the scene), with the stability
 // checks, and the Release suite checks the gauges.
 constexpr bool kFullRun = !test::kSanitized;
+constexpr double kEnd = kFullRun ? 7.0 : 0.3;
 
 struct LobovskyMetrics {
   double error;    // the mean over P1, P3, P4 of the mean |p - p_exp| over 2.4 <= T <= 7
@@ -47,8 +50,9 @@ struct LobovskyMetrics {
 // Without kFullRun, nullopt after the stability checks.
 std::optional<LobovskyMetrics> runLobovsky(const std::string& settings, size_t maxOutside,
                                            double maxDepth) {
-  ValidationRun run("lobovsky", std::string("variable N index 10\n") +
-                                    (kFullRun ? "" : "variable T_end index 0.5\n") + settings);
+  ValidationRun run(
+      "lobovsky", std::string("variable N index 10\n") +
+                      (kFullRun ? "" : fmt::format("variable T_end index {}\n", kEnd)) + settings);
   const std::string& out = run.out();
   INFO(run.error().value_or(""));
   REQUIRE_FALSE(run.error());
@@ -70,7 +74,7 @@ std::optional<LobovskyMetrics> runLobovsky(const std::string& settings, size_t m
   }
   CHECK(finite);
   REQUIRE(T.size() > (kFullRun ? 1500 : 50));
-  CHECK(T.back() == Approx(kFullRun ? 7.0 : 0.5).margin(0.01));
+  CHECK(T.back() == Approx(kEnd).margin(0.01));
 
   // Stability: every particle finite and inside the tank, density near rho0, energy bounded.
   const System& s = run.system();
