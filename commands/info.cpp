@@ -3,6 +3,7 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "run/one_mass.h"
 #include "run/pair_style_fixes.h"
 #include "shell/args.h"
 #include "sph/force_loop.h"
@@ -23,6 +24,7 @@ std::string pairText(const System& s) {
   PhysicsConfig config;
   for (const auto& fix : pairStyleFixes(p)) fix->contribute(config);
   for (const auto& fix : s.fixes) fix->contribute(config);
+  config.oneMass = oneMassEverywhere(s.particles, world());
   return out + fmt::format("  pair loop: {}\n", describePairLoop(p, config, s.dimension));
 }
 
@@ -127,7 +129,8 @@ particles and groups, the fixes, the pair style with all its parameters, and the
 Without a topic it prints them all. Under the pair style, "pair loop" names the loop a run
 would take: kernel, dimension, over cluster pairs (without the pairs of types that
 pair_coeff leaves out), and whether the scene's terms have a compiled loop of their own or
-take the slower generic one.
+take the slower generic one. "one particle mass" says that every particle has the same mass,
+so that the compiled loop leaves the masses out of its sums, which makes it faster.
 
 LAMMPS's info takes other categories (computes, dumps, groups, regions,
 communication, ...); sph takes these five and refuses the others with an error.

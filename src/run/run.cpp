@@ -15,6 +15,7 @@
 #include "parallel/balance.h"
 #include "parallel/domain_exchange.h"
 #include "run/neighbor_manager.h"
+#include "run/one_mass.h"
 #include "run/pair_style_fixes.h"
 #include "run/run_checks.h"
 #include "run/step_rollback.h"
@@ -121,6 +122,7 @@ void Runner::setup() {
   if (system_.pair) {
     config_.evolveEnergy = pairLoopWritesEnergy(*system_.pair, config_, system_.dimension);
   }
+  config_.oneMass = oneMassEverywhere(system_.particles, world());
   agreeOnFailure(world(), [&] { checkReadyToRun(system_, config_); });
   const double support = 2.0 * system_.pair->h;
   deltaP_ = resolveDeltaP(system_);

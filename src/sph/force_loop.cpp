@@ -108,7 +108,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   withKernel(pair.kernel, dimension, pair.h, [&](const auto& kernel) {
     using Kernel = std::decay_t<decltype(kernel)>;
     const Traversal traversal = ranges ? Traversal::Clusters : Traversal::List;
-    selectLoop<Kernel>(traversal, generic ? kGeneric : terms)(data);
+    selectLoop<Kernel>(traversal, generic ? kGeneric : terms, config.oneMass)(data);
     if (!virial) return;
     std::vector<double> half;
     if (ranges) {
@@ -135,9 +135,10 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
   const bool pressure = terms & PairTermTypes::bit<PressureTerm>();
   if (names.empty()) names = pressure ? "pressure only" : "nothing";
   if (!pressure) names += " (no pressure force)";
-  return fmt::format(
-      "{} {}D over cluster pairs, {} {}", kernelName(pair.kernel), dimension,
-      isCompiled(pair.kernel, terms) ? "compiled for" : "generic loop (not compiled) for", names);
+  const bool compiled = isCompiled(pair.kernel, terms);
+  return fmt::format("{} {}D over cluster pairs, {} {}{}", kernelName(pair.kernel), dimension,
+                     compiled ? "compiled for" : "generic loop (not compiled) for", names,
+                     compiled && config.oneMass ? ", one particle mass" : "");
 }
 
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension) {

@@ -19,7 +19,8 @@ namespace sph::pair_loop {
 // them nothing: those of the examples, the validation cases, the bench and the tests. Any other
 // combination runs the generic loop, which evaluates every term (a term that is off gets
 // neutral parameters and adds exact zeros) and stores only what the scene's terms produce. A new
-// combination that matters for speed is one more entry here.
+// combination that matters for speed is one more entry here. Each entry is compiled twice
+// over cluster pairs: for particles of different masses, and for one mass (PairTerms::OneMass).
 // Each is compiled for one family of kernels: LAMMPS's styles always take Lucy's kernel and
 // only they have their terms, while sph's own terms run with sph's kernels. Compiling every
 // combination for every kernel would add a third to the build for loops no scene takes; Lucy
@@ -120,20 +121,21 @@ using LoopFunction = void (*)(const LoopData&);
 
 enum class Traversal { List, Clusters };
 
-// The loop for (Kernel, traversal, terms): its own over cluster pairs where isCompiled, else
-// the generic one; a table lookup in the kernel's translation unit.
+// The loop for (Kernel, traversal, terms): its own over cluster pairs where isCompiled, in
+// its one-mass form where `oneMass` (PhysicsConfig::oneMass), else the generic one; a table
+// lookup in the kernel's translation unit.
 template <typename Kernel>
-LoopFunction selectLoop(Traversal traversal, unsigned terms);
-extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<WendlandKernel<3>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<WendlandC4Kernel<2>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<QuinticSplineKernel<2>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<WendlandC4Kernel<3>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<QuinticSplineKernel<3>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<CubicSplineKernel<2>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<LucyKernel<2>>(Traversal, unsigned);
-extern template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
+LoopFunction selectLoop(Traversal traversal, unsigned terms, bool oneMass);
+extern template LoopFunction selectLoop<WendlandKernel<2>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<WendlandKernel<3>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<WendlandC4Kernel<2>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<QuinticSplineKernel<2>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<WendlandC4Kernel<3>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<QuinticSplineKernel<3>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<CubicSplineKernel<2>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<LucyKernel<2>>(Traversal, unsigned, bool);
+extern template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned, bool);
 
 // The pair forces' virial Σ_pairs x_ab·f_ab over the owned particles' pairs (each pair half
 // from either side), from the same arrays as the loop. `half` is 0.5 at the sorted positions

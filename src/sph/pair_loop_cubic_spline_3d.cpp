@@ -3,6 +3,6 @@
 #include "sph/pair_loop_impl.h"
 
 namespace sph::pair_loop {
-template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned);
+template LoopFunction selectLoop<CubicSplineKernel<3>>(Traversal, unsigned, bool);
 template VirialFunction selectVirial<CubicSplineKernel<3>>(Traversal);
 }  // namespace sph::pair_loop

@@ -24,7 +24,11 @@ struct Sums {
 // an index list, and sumCluster an i-cluster's over its cluster pairs. The lanes are written for
 // the compiler's vectoriser: plain doubles from separate arrays, no branches (a pair beyond 2h,
 // or a masked lane, gets F = 0 and contributes nothing; approaching/receding is a select).
-template <typename Kernel, unsigned Terms>
+// OneMass: every particle has the same mass m (PhysicsConfig::oneMass), so that the masses
+// leave the cluster traversal's sums (f_a = m² Σ_b s_ab, and the mass-weighted rates take m
+// once at the store): the rows then add where they would multiply and add, which moves a
+// quarter of their work off the multiply pipes that set their pace.
+template <typename Kernel, unsigned Terms, bool OneMass = false>
 class PairTerms {
  public:
   static constexpr int Dim = Kernel::dimension;
@@ -43,6 +47,9 @@ class PairTerms {
   static constexpr bool pressure = (kBits & PairTermTypes::bit<PressureTerm>()) != 0;
   static_assert(PairTermTypes::bit<PressureTerm>() == 1, "PressureTerm is the first term");
   static constexpr bool z = Dim == 3;
+  // With one mass the continuity sum leaves out m_b, unless δ-SPH's volume-weighted pieces
+  // share its sum (then m_b stays).
+  static constexpr bool massFreeDensity = OneMass && !byVolume;
 
   explicit PairTerms(const LoopData& d)
       : kernel(d.source.pair.h),
@@ -215,24 +222,27 @@ class PairTerms {
         const std::int64_t b = window + k;
         const bool valid = (k >= lo) & (k < hi) & (!Newton | (b > a));
         const PairLane p = pieces(ca, b, valid);
-        const double mb = mass[b];
+        // m_b on a's side and m_a on b's, or 1 where the store applies the one mass.
+        const double mb = OneMass ? 1.0 : mass[b], ma = OneMass ? 1.0 : ca.mass;
+        const double mbRho = massFreeDensity ? 1.0 : mass[b];
+        const double maRho = massFreeDensity ? 1.0 : ca.mass;
         if constexpr (momentum) {
           s0[k] += mb * p.s0, s1[k] += mb * p.s1;
           if constexpr (z) s2[k] += mb * p.s2;
         }
         // Each piece straight into its sum: one multiply-add (the loop is bound by its
         // multiplications).
-        if constexpr (byMass) sRho[k] += mb * p.densityByMass;
+        if constexpr (byMass) sRho[k] += mbRho * p.densityByMass;
         if constexpr (byVolume) sRho[k] += p.densityByVolume * volume[b];
         if constexpr (energy) sE[k] += mb * p.energyA;
         if constexpr (Newton) {
           if constexpr (momentum) {
-            r0[k] -= ca.mass * p.s0, r1[k] -= ca.mass * p.s1;
-            if constexpr (z) r2[k] -= ca.mass * p.s2;
+            r0[k] -= ma * p.s0, r1[k] -= ma * p.s1;
+            if constexpr (z) r2[k] -= ma * p.s2;
           }
-          if constexpr (byMass) rRho[k] += ca.mass * p.densityByMass;
+          if constexpr (byMass) rRho[k] += maRho * p.densityByMass;
           if constexpr (byVolume) rRho[k] -= p.densityByVolume * ca.volume;
-          if constexpr (energy) rE[k] += ca.mass * p.energyB;
+          if constexpr (energy) rE[k] += ma * p.energyB;
         }
       }
     }
@@ -352,18 +362,20 @@ class PairTerms {
     for (std::int64_t a = s0; a < s1; ++a) {
       const size_t i = order[a];
       if (i >= owned) continue;
+      // f = m_a Σ m_b s, with one mass m_a² Σ s; with one mass the rates' sums lack m_b = m_a.
+      const double fScale = OneMass ? mass[a] * mass[a] : mass[a];
       if constexpr (momentum) {
-        f0[i] = mass[a] * s.f0[a], f1[i] = mass[a] * s.f1[a];
-        if constexpr (z) f2[i] = mass[a] * s.f2[a];
+        f0[i] = fScale * s.f0[a], f1[i] = fScale * s.f1[a];
+        if constexpr (z) f2[i] = fScale * s.f2[a];
       } else {
         f0[i] = 0.0, f1[i] = 0.0;
         if constexpr (z) f2[i] = 0.0;
       }
       if constexpr (density) {
-        if (storeDensity) drho[i] = s.drho[a];
+        if (storeDensity) drho[i] = massFreeDensity ? mass[a] * s.drho[a] : s.drho[a];
       }
       if constexpr (energy) {
-        if (storeEnergy) de[i] = s.de[a];
+        if (storeEnergy) de[i] = OneMass ? mass[a] * s.de[a] : s.de[a];
       }
     }
   }
@@ -418,15 +430,15 @@ void listLoop(const LoopData& d) {
 // third law inside it, so chunks need no barrier between them and the result does not depend on
 // the thread count. Ghosts take part as j particles (and as i particles only for the shares of
 // owned partners); their own sums are never stored.
-template <typename Kernel, unsigned Terms>
+template <typename Kernel, unsigned Terms, bool OneMass>
 void clusterLoop(const LoopData& d) {
-  const PairTerms<Kernel, Terms> terms(d);
+  const PairTerms<Kernel, Terms, OneMass> terms(d);
   const ClusterPairs& pairs = d.ranges->clusters();
   const Reactions out = d.reactions;
   const std::uint32_t* order = d.ranges->order().data();
   const std::int64_t entries = d.A.view.entries;
-  constexpr bool z = PairTerms<Kernel, Terms>::z;
-  using Evaluator = PairTerms<Kernel, Terms>;
+  using Evaluator = PairTerms<Kernel, Terms, OneMass>;
+  constexpr bool z = Evaluator::z;
   constexpr bool density = Evaluator::density;
   constexpr bool energy = Evaluator::energy;
 #pragma omp parallel firstprivate(terms)
@@ -500,15 +512,15 @@ VirialFunction selectVirial(Traversal traversal) {
 }
 
 template <typename Kernel, Traversal T>
-constexpr LoopFunction loopOf(unsigned terms) {
-  constexpr auto one = []<unsigned Terms>() -> LoopFunction {
+constexpr LoopFunction loopOf(unsigned terms, bool oneMass) {
+  constexpr auto one = []<unsigned Terms, bool OneMass>() -> LoopFunction {
     if constexpr (T == Traversal::Clusters) {
-      return &clusterLoop<Kernel, Terms>;
+      return &clusterLoop<Kernel, Terms, OneMass>;
     } else {
       return &listLoop<Kernel, Terms>;
     }
   };
-  LoopFunction found = one.template operator()<kGeneric>();
+  LoopFunction found = one.template operator()<kGeneric, false>();
   // The index list has the generic loop only (force_loop.cpp).
   if constexpr (T == Traversal::List) return found;
   // Only the combinations listed for this kernel's family are instantiated.
@@ -517,7 +529,8 @@ constexpr LoopFunction loopOf(unsigned terms) {
         [&] {
           if constexpr (kCompiledTerms[I].kernels == kFamily<Kernel>) {
             if (terms == kCompiledTerms[I].terms) {
-              found = one.template operator()<kCompiledTerms[I].terms>();
+              found = oneMass ? one.template operator()<kCompiledTerms[I].terms, true>()
+                              : one.template operator()<kCompiledTerms[I].terms, false>();
             }
           }
         }(),
@@ -528,9 +541,9 @@ constexpr LoopFunction loopOf(unsigned terms) {
 }
 
 template <typename Kernel>
-LoopFunction selectLoop(Traversal traversal, unsigned terms) {
-  return traversal == Traversal::Clusters ? loopOf<Kernel, Traversal::Clusters>(terms)
-                                          : loopOf<Kernel, Traversal::List>(terms);
+LoopFunction selectLoop(Traversal traversal, unsigned terms, bool oneMass) {
+  return traversal == Traversal::Clusters ? loopOf<Kernel, Traversal::Clusters>(terms, oneMass)
+                                          : loopOf<Kernel, Traversal::List>(terms, oneMass);
 }
 
 }  // namespace sph::pair_loop

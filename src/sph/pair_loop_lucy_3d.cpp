@@ -3,6 +3,6 @@
 #include "sph/pair_loop_impl.h"
 
 namespace sph::pair_loop {
-template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned);
+template LoopFunction selectLoop<LucyKernel<3>>(Traversal, unsigned, bool);
 template VirialFunction selectVirial<LucyKernel<3>>(Traversal);
 }  // namespace sph::pair_loop

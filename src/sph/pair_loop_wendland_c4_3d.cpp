@@ -3,6 +3,6 @@
 #include "sph/pair_loop_impl.h"
 
 namespace sph::pair_loop {
-template LoopFunction selectLoop<WendlandC4Kernel<3>>(Traversal, unsigned);
+template LoopFunction selectLoop<WendlandC4Kernel<3>>(Traversal, unsigned, bool);
 template VirialFunction selectVirial<WendlandC4Kernel<3>>(Traversal);
 }  // namespace sph::pair_loop

@@ -9,9 +9,12 @@ namespace sph {
 
 // What the fixes of a scene switch on in the pair loop, gathered once at the start of a run.
 struct PhysicsConfig {
-  bool continuity = false;                 // fix sph/density/continuity: dρ/dt
-  bool energy = false;                     // fix sph/pressure idealgas: de/dt with AV heating
-  bool evolveEnergy = false;               // some pair term gives de/dt (set by the run)
+  bool continuity = false;    // fix sph/density/continuity: dρ/dt
+  bool energy = false;        // fix sph/pressure idealgas: de/dt with AV heating
+  bool evolveEnergy = false;  // some pair term gives de/dt (set by the run)
+  // Every particle, on every rank, has the same mass (set by the run): the compiled pair loops
+  // then take their one-mass form, which leaves the masses out of the pair sums.
+  bool oneMass = false;
   std::optional<double> diffusionDelta;    // fix sph/density/diffusion δ
   bool diffusionHydrostatic = false;       // ... hydrostatic yes: Fourtakas et al. (2019)
   Vec3 gravity = Vec3::Zero();             // the sum of the fixes gravity' accelerations

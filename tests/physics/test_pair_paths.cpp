@@ -125,7 +125,7 @@ std::vector<unsigned> combinations() {
   return all;
 }
 
-enum class Over { List, Clusters };
+enum class Over { List, Clusters, ClustersOneMass };
 
 void compute(Particles& P, Over over, const PairSphParams& pair, const PhysicsConfig& config,
              int dimension, PairLoopPath path) {
@@ -150,22 +150,31 @@ TEST_CASE("every compiled combination of terms, and the generic loop, gives the 
          {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
           KernelKind::CubicSpline, KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
-        for (Over over : {Over::List, Over::Clusters}) {
-          for (PairLoopPath path : {PairLoopPath::Compiled, PairLoopPath::Generic}) {
-            INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
-                           << (over == Over::List ? ", index list" : ", cluster pairs")
-                           << (path == PairLoopPath::Generic ? ", generic" : ""));
-            PairSphParams pair;
-            PhysicsConfig config;
-            configure(terms, kernel, pair, config);
-            Particles P = twoParticles(dimension);
-            const Expected expected = byHand(P, terms, kernel, dimension);
-            compute(P, over, pair, config, dimension, path);
-            CHECK((P.f[0] - expected.f).norm() < 1e-12 * expected.f.norm());
-            CHECK(P.drho[0] == Approx(expected.drho).epsilon(1e-12));
-            CHECK(P.de[0] == Approx(expected.de).epsilon(1e-12));
-            // Newton's third law: the forces on a and b cancel.
-            CHECK((P.f[0].vec() + P.f[1].vec()).norm() < 1e-15 * P.f[0].vec().norm());
+        // The pair's two masses, or one mass for both and the loops' one-mass form.
+        for (bool oneMass : {false, true}) {
+          for (Over over : {Over::List, Over::Clusters}) {
+            for (PairLoopPath path : {PairLoopPath::Compiled, PairLoopPath::Generic}) {
+              INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
+                             << (over == Over::List ? ", index list" : ", cluster pairs")
+                             << (path == PairLoopPath::Generic ? ", generic" : "")
+                             << (oneMass ? ", one mass" : ""));
+              PairSphParams pair;
+              PhysicsConfig config;
+              configure(terms, kernel, pair, config);
+              Particles P = twoParticles(dimension);
+              if (oneMass) {
+                REQUIRE(P.mass[1] != P.mass[0]);
+                P.mass[1] = P.mass[0];
+                config.oneMass = true;
+              }
+              const Expected expected = byHand(P, terms, kernel, dimension);
+              compute(P, over, pair, config, dimension, path);
+              CHECK((P.f[0] - expected.f).norm() < 1e-12 * expected.f.norm());
+              CHECK(P.drho[0] == Approx(expected.drho).epsilon(1e-12));
+              CHECK(P.de[0] == Approx(expected.de).epsilon(1e-12));
+              // Newton's third law: the forces on a and b cancel.
+              CHECK((P.f[0].vec() + P.f[1].vec()).norm() < 1e-15 * P.f[0].vec().norm());
+            }
           }
         }
       }
@@ -193,17 +202,24 @@ TEST_CASE("each compiled loop equals the generic loop on a patch of particles", 
     patch.permuteOwned(sort.order());
     sort.build(patch, dimension, 2.2 * kH);
     REQUIRE(sort.identityOrder());
+    Particles oneMassPatch = patch;
+    std::fill(oneMassPatch.mass.begin(), oneMassPatch.mass.end(), patch.mass[0]);
     for (KernelKind kernel :
          {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
           KernelKind::CubicSpline, KernelKind::Lucy}) {
       for (unsigned terms : combinations()) {
-        for (Over over : {Over::List, Over::Clusters}) {
+        // The patch's masses, and one mass for all with the loops' one-mass form over
+        // cluster pairs (the index list has the generic loop only).
+        for (Over over : {Over::List, Over::Clusters, Over::ClustersOneMass}) {
           INFO(dimension << "D, kernel " << static_cast<int>(kernel) << ", terms " << terms
-                         << (over == Over::List ? ", index list" : ", cluster pairs"));
+                         << (over == Over::List ? ", index list" : ", cluster pairs")
+                         << (over == Over::ClustersOneMass ? ", one mass" : ""));
           PairSphParams pair;
           PhysicsConfig config;
           configure(terms, kernel, pair, config);
-          Particles compiled = patch, generic = patch;
+          Particles compiled = over == Over::ClustersOneMass ? oneMassPatch : patch;
+          Particles generic = compiled;
+          config.oneMass = over == Over::ClustersOneMass;
           compute(compiled, over, pair, config, dimension, PairLoopPath::Compiled);
           compute(generic, over, pair, config, dimension, PairLoopPath::Generic);
           // Each field to round-off of its largest value: a particle's dρ/dt may be the
@@ -357,4 +373,11 @@ TEST_CASE("a listed combination is compiled for its family of kernels only", "[p
   pair.kernel = KernelKind::Wendland;
   CHECK(describePairLoop(pair, config, 2) ==
         "wendland 2D over cluster pairs, compiled for artVisc + continuity");
+  // And whether it takes the one-mass form (a generic loop has none).
+  config.oneMass = true;
+  CHECK(describePairLoop(pair, config, 2) ==
+        "wendland 2D over cluster pairs, compiled for artVisc + continuity, one particle mass");
+  pair.kernel = KernelKind::Lucy;
+  CHECK(describePairLoop(pair, config, 2) ==
+        "lucy 2D over cluster pairs, generic loop (not compiled) for artVisc + continuity");
 }
