@@ -124,16 +124,18 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
   for (std::int64_t k = 0; k < chunkCount; ++k) {
     Chunk& chunk = chunks_[static_cast<size_t>(k)];
-    std::vector<std::uint32_t> others;
+    std::vector<std::uint32_t> others, othersExport;
     std::vector<std::uint8_t> othersReach;
-    chunk.tiles.clear(), chunk.reach.clear(), chunk.rows = 0;
+    chunk.tiles.clear(), chunk.reach.clear(), chunk.exportSlot.clear(), chunk.rows = 0;
+    // Until the slots are numbered: the j-cluster of each export tile.
+    std::vector<std::uint32_t> exported;
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       const Bounds& box = bounds[c];
       const auto [y, z] = grid.columnCell(columnOf[c]);
       const int b0 = grid.cellOf(box.lo[0] - cutoff, 0), b1 = grid.cellOf(box.hi[0] + cutoff, 0);
       const std::uint32_t iLength = clusterStart_[c + 1] - clusterStart_[c];
       tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
-      others.clear(), othersReach.clear();
+      others.clear(), othersReach.clear(), othersExport.clear();
       for (int dz = -zReach; dz <= zReach; ++dz) {
         for (int dy = -yReach; dy <= yReach; ++dy) {
           const int cy = y + dy, cz = z + dz;
@@ -180,16 +182,67 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             if (reach == 0) continue;
             (sameChunk ? chunk.tiles : others).push_back(j);
             (sameChunk ? chunk.reach : othersReach).push_back(static_cast<std::uint8_t>(reach));
+            // A pair of two chunks: from the earlier one, unless the j-cluster keeps no sums. A
+            // pair within the cutoff that this side reaches, the other side reaches too.
+            std::uint32_t how = kOwnShare;
+            if (!sameChunk && hasOwned[j]) {
+              how = chunkOf[j] > static_cast<std::uint32_t>(k) ? j : kFromOtherSide;
+            }
+            if (!sameChunk) othersExport.push_back(how);
+            if (how == kFromOtherSide) continue;
             chunk.rows += static_cast<std::uint64_t>(std::popcount(reach));
             pairs += static_cast<std::uint64_t>(std::popcount(reach)) * kClusterSize;
           }
         }
       }
       newtonEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
+      chunk.exportSlot.resize(chunk.tiles.size(), kOwnShare);
       chunk.tiles.insert(chunk.tiles.end(), others.begin(), others.end());
       chunk.reach.insert(chunk.reach.end(), othersReach.begin(), othersReach.end());
+      chunk.exportSlot.insert(chunk.exportSlot.end(), othersExport.begin(), othersExport.end());
+      for (std::uint32_t how : othersExport) {
+        if (how != kOwnShare && how != kFromOtherSide) exported.push_back(how);
+      }
       tileEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
     }
+    // One slot per j-cluster the chunk exports to, in cluster order; for now numbered within
+    // the chunk (the chunks' counts are not known yet).
+    std::sort(exported.begin(), exported.end());
+    exported.erase(std::unique(exported.begin(), exported.end()), exported.end());
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      for (std::uint32_t t = newtonEnd_[c]; t < tileEnd_[c]; ++t) {
+        std::uint32_t& how = chunk.exportSlot[t];
+        if (how == kOwnShare || how == kFromOtherSide) continue;
+        how = static_cast<std::uint32_t>(std::lower_bound(exported.begin(), exported.end(), how) -
+                                         exported.begin());
+      }
+    }
+    chunk.imports = std::move(exported);  // the slots' j-clusters, until numbered below
+  }
+  // The slots numbered over all chunks, in chunk order, and each chunk's imports: the slots
+  // whose j-cluster it holds, in ascending order.
+  slotCluster_.clear();
+  for (Chunk& chunk : chunks_) {
+    chunk.firstSlot = static_cast<std::uint32_t>(slotCluster_.size());
+    slotCluster_.insert(slotCluster_.end(), chunk.imports.begin(), chunk.imports.end());
+    chunk.endSlot = static_cast<std::uint32_t>(slotCluster_.size());
+    std::vector<bool> written(chunk.imports.size(), false);
+    chunk.imports.clear();
+    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+      for (std::uint32_t t = newtonEnd_[c]; t < tileEnd_[c]; ++t) {
+        std::uint32_t& how = chunk.exportSlot[t];
+        if (how == kOwnShare || how == kFromOtherSide) continue;
+        const std::uint32_t local = how;
+        how = local + chunk.firstSlot;
+        if (!written[local]) {
+          written[local] = true;
+          how |= kFirstOfSlot;
+        }
+      }
+    }
+  }
+  for (size_t slot = 0; slot < slotCluster_.size(); ++slot) {
+    chunks_[chunkOf[slotCluster_[slot]]].imports.push_back(static_cast<std::uint32_t>(slot));
   }
   tilePairs_ = pairs;
   rowsBefore_.assign(chunks_.size() + 1, 0);

@@ -18,10 +18,13 @@ namespace sph {
 //
 // Threads and Newton's third law: the columns are grouped into chunks fixed by the scene (never
 // by the thread count). Within a chunk each pair of particles is met once, from the earlier
-// cluster, and its reaction is added to the later one; a pair whose clusters lie in different
-// chunks is met from both sides, each adding only its own share. So one thread can own a chunk
-// outright, chunks need no barriers between them, and every sum is taken in an order that does
-// not depend on the thread count.
+// cluster, and its reaction is added to the later one. A pair whose clusters lie in different
+// chunks is listed from both sides: the passes that sum a quantity of their own (density,
+// gradient correction, wall states) take each side's own share; the pair loop meets it once,
+// from the earlier chunk, with Newton's third law, and adds the later cluster's reactions to an
+// export slot of the earlier chunk, which the later chunk adds to its sums once every chunk is
+// done (one barrier). So one thread can own a chunk outright, and every sum is taken in an
+// order that does not depend on the thread count.
 class ClusterPairs {
  public:
   static constexpr int kClusterSize = 8;
@@ -45,8 +48,24 @@ class ClusterPairs {
     // bounding box. The others have no pair in the tile (until the next build, as the cutoff
     // holds the skin) and skip it.
     std::vector<std::uint8_t> reach;
-    std::uint64_t rows = 0;  // the reaching i particles over all its tiles: the chunk's work
+    // Per tile of another chunk (in [newtonEnd, tileEnd) of its cluster), how the pair loop
+    // takes it: an export slot, with kFirstOfSlot (the j-cluster's chunk is later),
+    // kFromOtherSide (it is earlier:
+    // the pair loop meets the tile from there) or kOwnShare (the j-cluster holds ghosts only,
+    // which keep no sums). Entries of the chunk's own tiles are kOwnShare and unused.
+    std::vector<std::uint32_t> exportSlot;
+    std::uint32_t firstSlot = 0, endSlot = 0;  // the chunk's export slots
+    std::vector<std::uint32_t> imports;        // earlier chunks' slots for this chunk, ascending
+    // The reaching i particles over the tiles the pair loop computes: the chunk's work.
+    std::uint64_t rows = 0;
   };
+  static constexpr std::uint32_t kOwnShare = 0xffffffffu, kFromOtherSide = 0xfffffffeu;
+  // Set on a slot in the first of its tiles in the chunk's order, which sets the slot rather
+  // than adds to it (so that no pass clears the slots).
+  static constexpr std::uint32_t kFirstOfSlot = 0x80000000u;
+  // All chunks' export slots, and the j-cluster of each.
+  size_t exportSlots() const { return slotCluster_.size(); }
+  std::uint32_t slotCluster(size_t slot) const { return slotCluster_[slot]; }
   const std::vector<Chunk>& chunks() const { return chunks_; }
 
   // The chunks that thread `thread` of `threads` takes: a contiguous run, of about the same
@@ -80,14 +99,15 @@ class ClusterPairs {
     return {first, lo, lo + static_cast<int>(clusterStart_[j + 1] - start)};
   }
 
-  // The pairs the tiles compute (reaching i particles × kClusterSize lanes, masked ones
-  // included).
+  // The pairs the pair loop's tiles compute (reaching i particles × kClusterSize lanes, masked
+  // ones included).
   std::uint64_t tilePairs() const { return tilePairs_; }
 
  private:
   std::vector<std::uint32_t> clusterStart_;
   std::vector<std::uint32_t> tileBegin_, newtonEnd_, tileEnd_;
   std::vector<Chunk> chunks_;
+  std::vector<std::uint32_t> slotCluster_;
   std::vector<std::uint64_t> rowsBefore_;  // the rows of chunks 0 .. k - 1, for k = 0 .. chunks
   std::uint64_t tilePairs_ = 0;
 };

@@ -55,7 +55,7 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   // Runs take the cluster pairs; the index list, which only tests and checks take, has the
   // generic loop alone, which halves the loops the build compiles.
   const bool generic = path == PairLoopPath::Generic || !ranges || !isCompiled(pair.kernel, terms);
-  LoopData data{arrays, list, ranges, P, Reactions{}, terms, source};
+  LoopData data{arrays, list, ranges, P, Reactions{}, nullptr, terms, source};
   // The generic loop, and the virial's pass with its terms, read every array (R = 0 where
   // tensCorr is off).
   const TermReads reads = PairTermTypes::reads(generic || virial ? kAllTerms : terms);
@@ -100,6 +100,8 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
     };
     const TermWrites writes = PairTermTypes::writes(terms);
     const bool density = writes.density(), energy = writes.energy;
+    arrays.exports.resize(ranges->clusters().exportSlots() * slotDoubles(dimension));
+    data.exports = arrays.exports.data();
     data.reactions = Reactions{sums(0, true, true, f[0]), sums(1, true, true, f[1]),
                                sums(2, dimension == 3, dimension == 3, f[2]),
                                sums(3, density, density || generic, P.drho.data()),

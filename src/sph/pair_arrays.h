@@ -39,6 +39,9 @@ struct PairArrays {
   // Where the pair loop that applies Newton's third law sums each particle's f/m (per
   // dimension), dρ/dt and de/dt, in sorted order; sized by the loop for the fields it sums.
   std::array<std::vector<double>, 5> reactions;
+  // The reactions a chunk's pairs with later chunks give those chunks' clusters, per export
+  // slot (pair_loop::slotReactions), which they add once every chunk is done.
+  std::vector<double> exports;
 
   struct Needs {
     bool velocity = false, tensile = false, soundSpeed = false, volume = false;  // volume: m/ρ

@@ -105,6 +105,12 @@ constexpr bool isCompiled(KernelKind kernel, unsigned terms) {
 struct Reactions {
   double *f0, *f1, *f2, *drho, *de;
 };
+// The export slots of the cluster traversal (ClusterPairs::Chunk::exportSlot): per slot, its
+// j-cluster's reactions, kClusterSize lanes of each field the loop sums (PairTerms::slotFields,
+// at most the dimension's components of f/m, dρ/dt and de/dt).
+constexpr size_t slotDoubles(int dimension) {
+  return static_cast<size_t>(dimension + 2) * ClusterPairs::kClusterSize;
+}
 
 // Either neighbour structure: the index list (type-filtered scenes) or the cluster pairs.
 struct LoopData {
@@ -113,6 +119,7 @@ struct LoopData {
   const NeighborRanges* ranges;
   Particles& P;         // receives f, drho and de of the owned particles
   Reactions reactions;  // the cluster traversal's sums (sorted order)
+  double* exports;      // its export slots (slotDoubles(dimension) each)
   unsigned terms;       // the scene's terms (PairTermTypes bits)
   const PairTermSource& source;
 };

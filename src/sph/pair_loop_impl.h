@@ -50,6 +50,22 @@ class PairTerms {
   // With one mass the continuity sum leaves out m_b, unless δ-SPH's volume-weighted pieces
   // share its sum (then m_b stays).
   static constexpr bool massFreeDensity = OneMass && !byVolume;
+  static constexpr int kTile = ClusterPairs::kClusterSize;
+  // An export slot holds only the fields this loop sums, one after the other.
+  static constexpr int slotFields = (momentum ? Dim : 0) + (density ? 1 : 0) + (energy ? 1 : 0);
+  static Reactions slotReactions(double* exports, std::uint32_t slot) {
+    double* next = exports + static_cast<size_t>(slot) * slotFields * kTile;
+    const auto take = [&](bool used) {
+      double* field = used ? next : nullptr;
+      if (used) next += kTile;
+      return field;
+    };
+    double* f0 = take(momentum);
+    double* f1 = take(momentum);
+    double* f2 = take(momentum && z);
+    double* drho = take(density);
+    return {f0, f1, f2, drho, take(energy)};
+  }
 
   explicit PairTerms(const LoopData& d)
       : kernel(d.source.pair.h),
@@ -201,15 +217,18 @@ class PairTerms {
   // to a scalar remainder. The centres' sums stay in one vector of lanes per field (ClusterSums),
   // reduced once per i-cluster; with Newton the j reactions are summed over the centres in
   // registers and added to `out` once per tile.
-  static constexpr int kTile = ClusterPairs::kClusterSize;
   struct ClusterSums {
     double f0[kTile][kTile], f1[kTile][kTile], f2[kTile][kTile], drho[kTile][kTile],
         de[kTile][kTile];
   };
+  // `exported`: the j reactions go to an export slot, lane k to entry k of `out`, all lanes (the
+  // import takes the cluster's own), rather than to the sorted positions of the cluster's lanes;
+  // `first`: the slot's first tile, which sets it rather than adds to it.
   template <bool Newton>
   [[gnu::always_inline]] void tile(const Centre* centres, std::int64_t iStart, unsigned reach,
                                    std::int64_t window, std::int64_t lo, std::int64_t hi,
-                                   ClusterSums& acc, const Reactions& out) const {
+                                   ClusterSums& acc, const Reactions& out, bool exported = false,
+                                   bool first = false) const {
     double r0[kTile] = {}, r1[kTile] = {}, r2[kTile] = {}, rRho[kTile] = {}, rE[kTile] = {};
     for (unsigned m = reach; m != 0; m &= m - 1) {
       const int i = std::countr_zero(m);
@@ -250,8 +269,9 @@ class PairTerms {
       // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
       // A full cluster, nearly every one, as one vector per field (a loop from lo to hi is
       // compiled with remainders).
+      const std::int64_t offset = exported ? 0 : window;
       const auto addReactions = [&](std::int64_t k) {
-        const std::int64_t b = window + k;
+        const std::int64_t b = offset + k;
         if constexpr (momentum) {
           out.f0[b] += r0[k], out.f1[b] += r1[k];
           if constexpr (z) out.f2[b] += r2[k];
@@ -259,7 +279,17 @@ class PairTerms {
         if constexpr (density) out.drho[b] += rRho[k];
         if constexpr (energy) out.de[b] += rE[k];
       };
-      if (lo == 0 && hi == kTile) {
+      if (first) {
+#pragma omp simd simdlen(kTile)
+        for (std::int64_t k = 0; k < kTile; ++k) {
+          if constexpr (momentum) {
+            out.f0[k] = r0[k], out.f1[k] = r1[k];
+            if constexpr (z) out.f2[k] = r2[k];
+          }
+          if constexpr (density) out.drho[k] = rRho[k];
+          if constexpr (energy) out.de[k] = rE[k];
+        }
+      } else if (exported || (lo == 0 && hi == kTile)) {
 #pragma omp simd simdlen(kTile)
         for (std::int64_t k = 0; k < kTile; ++k) addReactions(k);
       } else {
@@ -268,11 +298,12 @@ class PairTerms {
     }
   }
 
-  // All tiles of i-cluster c; adds its centres' sums to `out`. `entries` is how many entries
-  // the arrays hold (at least kTile): a j-cluster at the very end is read through a window
-  // shifted back so that it ends there (ClusterPairs::window).
+  // All tiles of i-cluster c; adds its centres' sums to `out`, and the reactions of its pairs
+  // with later chunks to their export slots in `exports`. `entries` is how many entries the
+  // arrays hold (at least kTile): a j-cluster at the very end is read through a window shifted
+  // back so that it ends there (ClusterPairs::window).
   void sumCluster(const ClusterPairs& pairs, const ClusterPairs::Chunk& chunk, std::uint32_t c,
-                  std::int64_t entries, const Reactions& out) const {
+                  std::int64_t entries, const Reactions& out, double* exports) const {
     const std::int64_t iStart = pairs.clusterStart(c);
     const int iLength = static_cast<int>(pairs.clusterStart(c + 1) - iStart);
     Centre centres[kTile];
@@ -288,15 +319,22 @@ class PairTerms {
         if constexpr (energy) acc.de[i][k] = 0.0;
       }
     }
-    const auto run = [&](std::uint32_t t, auto newton) {
+    // One call of each tile form, so that both are inlined: the chunk's own tiles and those
+    // exported to later chunks take the Newton form.
+    const std::uint32_t newtonEnd = pairs.newtonEnd(c);
+    for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+      const bool own = t < newtonEnd;
+      const std::uint32_t how = own ? ClusterPairs::kOwnShare : chunk.exportSlot[t];
+      if (how == ClusterPairs::kFromOtherSide) continue;
       const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
-      tile<decltype(newton)::value>(centres, iStart, chunk.reach[t], w.first, w.lo, w.hi, acc, out);
-    };
-    for (std::uint32_t t = pairs.tileBegin(c); t < pairs.newtonEnd(c); ++t) {
-      run(t, std::true_type{});
-    }
-    for (std::uint32_t t = pairs.newtonEnd(c); t < pairs.tileEnd(c); ++t) {
-      run(t, std::false_type{});
+      if (own || how != ClusterPairs::kOwnShare) {
+        const std::uint32_t slot = how & ~ClusterPairs::kFirstOfSlot;
+        tile<true>(centres, iStart, chunk.reach[t], w.first, w.lo, w.hi, acc,
+                   own ? out : slotReactions(exports, slot), !own,
+                   !own && (how & ClusterPairs::kFirstOfSlot));
+      } else {
+        tile<false>(centres, iStart, chunk.reach[t], w.first, w.lo, w.hi, acc, out);
+      }
     }
     for (int i = 0; i < iLength; ++i) {
       const std::int64_t a = iStart + i;
@@ -427,9 +465,10 @@ void listLoop(const LoopData& d) {
 }
 
 // Over cluster pairs (ClusterPairs): each chunk by one thread, in sorted order, with Newton's
-// third law inside it, so chunks need no barrier between them and the result does not depend on
-// the thread count. Ghosts take part as j particles (and as i particles only for the shares of
-// owned partners); their own sums are never stored.
+// third law, its pairs with later chunks' reactions into its export slots; after one barrier
+// each chunk adds the slots of earlier chunks for its clusters, in slot order, and stores its
+// sums. So the result does not depend on the thread count. Ghosts take part as j particles (and
+// as i particles only for the shares of owned partners); their own sums are never stored.
 template <typename Kernel, unsigned Terms, bool OneMass>
 void clusterLoop(const LoopData& d) {
   const PairTerms<Kernel, Terms, OneMass> terms(d);
@@ -458,9 +497,34 @@ void clusterLoop(const LoopData& d) {
         if constexpr (energy) out.de[a] = 0.0;
       }
       for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-        terms.sumCluster(pairs, chunk, c, entries, out);
+        terms.sumCluster(pairs, chunk, c, entries, out, d.exports);
       }
-      terms.storeSorted(d.P, order, s0, s1, out);
+    }
+#pragma omp barrier
+    for (std::int64_t k = share.begin; k < share.end; ++k) {
+      const ClusterPairs::Chunk& chunk = pairs.chunks()[static_cast<size_t>(k)];
+      for (std::uint32_t slot : chunk.imports) {
+        const Reactions in = Evaluator::slotReactions(d.exports, slot);
+        const ClusterPairs::Window w = pairs.window(pairs.slotCluster(slot), entries);
+        const auto add = [&](std::int64_t lane) {
+          const std::int64_t b = w.first + lane;
+          if constexpr (Evaluator::momentum) {
+            out.f0[b] += in.f0[lane], out.f1[b] += in.f1[lane];
+            if constexpr (z) out.f2[b] += in.f2[lane];
+          }
+          if constexpr (density) out.drho[b] += in.drho[lane];
+          if constexpr (energy) out.de[b] += in.de[lane];
+        };
+        // A full cluster as one vector per field, as in the tiles.
+        if (w.lo == 0 && w.hi == Evaluator::kTile) {
+#pragma omp simd simdlen(Evaluator::kTile)
+          for (std::int64_t lane = 0; lane < Evaluator::kTile; ++lane) add(lane);
+        } else {
+          for (std::int64_t lane = w.lo; lane < w.hi; ++lane) add(lane);
+        }
+      }
+      terms.storeSorted(d.P, order, pairs.clusterStart(chunk.firstCluster),
+                        pairs.clusterStart(chunk.endCluster), out);
     }
   }
 }

@@ -38,8 +38,10 @@ double distance2(const std::array<const double*, 3>& x, int dimension, size_t p,
 }
 
 // shares[p * n + q]: how often particle p receives the share of its pair with q from the
-// tiles (Newton's third law: both shares of a pair from one lane).
-std::vector<std::uint8_t> shareCounts(const NeighborRanges& ranges, size_t n) {
+// tiles (Newton's third law: both shares of a pair from one lane). `pairLoop`: as the pair loop
+// takes the tiles of two chunks (Chunk::exportSlot: from the earlier chunk with Newton's third
+// law, its reactions through an export slot), instead of each side's own share.
+std::vector<std::uint8_t> shareCounts(const NeighborRanges& ranges, size_t n, bool pairLoop) {
   const ClusterPairs& clusters = ranges.clusters();
   std::vector<std::uint8_t> shares(n * n, 0);
   const auto& order = ranges.order();
@@ -47,7 +49,14 @@ std::vector<std::uint8_t> shareCounts(const NeighborRanges& ranges, size_t n) {
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       for (std::uint32_t t = clusters.tileBegin(c); t < clusters.tileEnd(c); ++t) {
         const std::uint32_t j = chunk.tiles[t];
-        const bool newton = t < clusters.newtonEnd(c);
+        bool newton = t < clusters.newtonEnd(c);
+        if (pairLoop && !newton) {
+          const std::uint32_t how = chunk.exportSlot[t];
+          if (how == ClusterPairs::kFromOtherSide) continue;
+          newton = how != ClusterPairs::kOwnShare;
+          if (newton && clusters.slotCluster(how & ~ClusterPairs::kFirstOfSlot) != j)
+            FAIL("tile " << t << " of cluster " << c << " exports to another cluster's slot");
+        }
         for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1); ++a) {
           if (!(chunk.reach[t] >> (a - clusters.clusterStart(c)) & 1u)) continue;
           for (std::uint32_t b = clusters.clusterStart(j); b < clusters.clusterStart(j + 1); ++b) {
@@ -80,27 +89,57 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
         const ClusterPairs& clusters = ranges.clusters();
         REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
         const size_t n = P.size();
-        const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
-        size_t pairs = 0;
-        const auto x = std::as_const(P.x).pointers();
-        for (size_t p = 0; p < P.owned(); ++p) {
-          for (size_t q = 0; q < n; ++q) {
-            const std::uint8_t count = shares[p * n + q];
-            if (count > 1)
-              FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
-            if (q == p || distance2(x, dimension, p, q) >= cutoff * cutoff) continue;
-            ++pairs;
-            if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
+        for (bool pairLoop : {false, true}) {
+          INFO((pairLoop ? "as the pair loop takes the tiles" : "each side's own share"));
+          const std::vector<std::uint8_t> shares = shareCounts(ranges, n, pairLoop);
+          size_t pairs = 0;
+          const auto x = std::as_const(P.x).pointers();
+          for (size_t p = 0; p < P.owned(); ++p) {
+            for (size_t q = 0; q < n; ++q) {
+              const std::uint8_t count = shares[p * n + q];
+              if (count > 1)
+                FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
+              if (q == p || distance2(x, dimension, p, q) >= cutoff * cutoff) continue;
+              ++pairs;
+              if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
+            }
           }
+          CHECK(pairs > 10 * P.owned());
+          if (!pairLoop) continue;
+          // Every export slot: its chunk's, set by exactly one tile (the first), and added by the
+          // chunk that holds its cluster, once.
+          std::vector<int> firsts(clusters.exportSlots(), 0), imported(clusters.exportSlots(), 0);
+          for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
+            for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
+              for (std::uint32_t t = clusters.newtonEnd(c); t < clusters.tileEnd(c); ++t) {
+                const std::uint32_t how = chunk.exportSlot[t];
+                if (how == ClusterPairs::kOwnShare || how == ClusterPairs::kFromOtherSide) continue;
+                const std::uint32_t slot = how & ~ClusterPairs::kFirstOfSlot;
+                CHECK(slot >= chunk.firstSlot);
+                CHECK(slot < chunk.endSlot);
+                if (how & ClusterPairs::kFirstOfSlot) ++firsts[slot];
+              }
+            }
+            for (std::uint32_t slot : chunk.imports) {
+              const std::uint32_t j = clusters.slotCluster(slot);
+              CHECK(j >= chunk.firstCluster);
+              CHECK(j < chunk.endCluster);
+              ++imported[slot];
+            }
+          }
+          CHECK(clusters.exportSlots() > 0);
+          CHECK(std::count(firsts.begin(), firsts.end(), 1) == static_cast<long>(firsts.size()));
+          CHECK(std::count(imported.begin(), imported.end(), 1) ==
+                static_cast<long>(imported.size()));
+          // Not a brute-force search: the pair loop's lanes, masked ones included, per pair within
+          // the cutoff, each pair counted from both sides. Measured at 2.86 dx: 1.35 in 2D, 1.36 in
+          // 3D (1.46 and 1.74 while a pair of two chunks was met from both); 1.38 and 1.52 with
+          // ghosts; at 4.4 dx 0.99 and 0.88. A box of 3 x 3 cells of the cutoff would give 2.9
+          // and 6.4.
+          const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
+          INFO("tile lanes per pair within the cutoff " << lanesPerPair);
+          CHECK(lanesPerPair < 1.45 + (ghosts ? 0.2 : 0.0));
         }
-        CHECK(pairs > 10 * P.owned());
-        // Not a brute-force search: the tiles' lanes, masked ones included, per pair within the
-        // cutoff, each pair counted from both sides. Measured at 2.86 dx: 1.46 in 2D, 1.74 in 3D
-        // (1.92 with columns a cutoff across in 3D); 1.48 and 2.05 with ghosts; at 4.4 dx 1.12
-        // and 1.25. A box of 3 x 3 cells of the cutoff would give 2.9 and 6.4.
-        const double lanesPerPair = static_cast<double>(clusters.tilePairs()) / pairs;
-        INFO("tile lanes per pair within the cutoff " << lanesPerPair);
-        CHECK(lanesPerPair < (dimension == 2 ? 1.6 : 1.85) + (ghosts ? 0.25 : 0.0));
       }
     }
   }
@@ -133,7 +172,8 @@ TEST_CASE("cluster pairs leave out the pairs of types that do not interact, and 
       }
     }
     const size_t n = P.size();
-    const std::vector<std::uint8_t> shares = shareCounts(ranges, n);
+    // As the pair loop takes the tiles of two chunks (the passes' own shares are checked above).
+    const std::vector<std::uint8_t> shares = shareCounts(ranges, n, true);
     size_t kept = 0, left = 0;
     const auto x = std::as_const(P.x).pointers();
     for (size_t p = 0; p < P.owned(); ++p) {
