@@ -143,40 +143,17 @@ double NeighborManager::candidatePairs() const {
   return static_cast<double>(ranges_.clusters().tilePairs());
 }
 
-bool NeighborManager::due(const System& system) const {
+bool NeighborManager::due(const System& system, double largestMove2) const {
   const NeighborSettings& s = system.neighbor;
   const std::int64_t since = system.step - system.lastBuild.step;
   if (since < s.delay || since % std::max(1, s.every) != 0) return false;
   if (!s.check) return true;
-  const Particles& P = system.particles;
-  const double limit2 = 0.25 * skin_ * skin_;
-  const VectorField& atBuild = system.lastBuild.positions;
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  const int dimension = P.dimension();
-  const auto x = P.x.pointers(), b = atBuild.pointers();
-  // The dimension as a constant and the components as plain pointers, so that the loop
-  // vectorises without gathers.
-  const auto largestMove = [n]<int Dim>(std::array<const double*, 3> x,
-                                        std::array<const double*, 3> b) {
-    const double *x0 = x[0], *x1 = x[1], *x2 = x[2], *b0 = b[0], *b1 = b[1], *b2 = b[2];
-    double largest = 0.0;
-#pragma omp parallel for simd schedule(static) reduction(max : largest)
-    for (std::int64_t i = 0; i < n; ++i) {
-      const double d0 = x0[i] - b0[i], d1 = x1[i] - b1[i];
-      const double d2 = Dim == 3 ? x2[i] - b2[i] : 0.0;
-      const double moved2 = Dim == 3 ? d0 * d0 + d1 * d1 + d2 * d2 : d0 * d0 + d1 * d1;
-      largest = std::max(largest, moved2);
-    }
-    return largest;
-  };
-  const double largest = dimension == 3 ? largestMove.template operator()<3>(x, b)
-                                        : largestMove.template operator()<2>(x, b);
-  return world().max(largest) > limit2;
+  return world().max(largestMove2) > 0.25 * skin_ * skin_;
 }
 
-bool NeighborManager::update(System& system, bool force,
+bool NeighborManager::update(System& system, bool force, double largestMove2,
                              const std::function<void()>& beforeRebuild) {
-  if (force || due(system)) {
+  if (force || due(system, largestMove2)) {
     if (beforeRebuild) beforeRebuild();
     rebuild(system);
     return true;

@@ -42,9 +42,12 @@ class NeighborManager {
   // Records in System::lastBuild that the run leaves the state here (at the end of a run or
   // at an interrupt between steps), or, with valid false, that it must not be continued.
   void finish(System& system, bool valid) const;
-  // Rebuilds when due, otherwise refreshes the ghosts; returns true on a rebuild.
-  // beforeRebuild, if given, is called just before one.
-  bool update(System& system, bool force, const std::function<void()>& beforeRebuild = {});
+  // Rebuilds when due (neigh_modify every, delay and check, the check against
+  // `largestMove2`, the largest squared move since the last build, which the run's check after
+  // the move finds), otherwise refreshes the ghosts; returns true on a rebuild. beforeRebuild,
+  // if given, is called just before one.
+  bool update(System& system, bool force, double largestMove2,
+              const std::function<void()>& beforeRebuild = {});
   bool hasList() const { return needList_; }
   const NeighborList& list() const { return list_; }  // empty unless hasList()
   const NeighborRanges& ranges() const { return ranges_; }
@@ -56,7 +59,7 @@ class NeighborManager {
   double skin() const { return skin_; }
 
  private:
-  bool due(const System& system) const;
+  bool due(const System& system, double largestMove2) const;
 
   NeighborList list_;
   NeighborRanges ranges_;

@@ -180,17 +180,17 @@ void Runner::step(RunContext& context, bool output) {
   }
   // Positions change only in initialIntegrate and postIntegrate: check them before they are
   // binned.
-  bool lost = false;
+  MoveCheck moved;
   agreeOnFailure(comm, [&] {
-    lost = checkMovedParticles(system_, config_.evolveEnergy,
-                               [this] { rollback_.saveWhole(system_.particles); });
+    moved = checkMovedParticles(system_, config_.evolveEnergy,
+                                [this] { rollback_.saveWhole(system_.particles); });
   });
   // A rebuild on several ranks hands particles between them, which the reordering of the
   // saved state cannot follow: the whole store is saved instead.
   const auto beforeRebuild = [&] {
     if (comm.parallel()) rollback_.saveWhole(system_.particles);
   };
-  if (neighbors_.update(system_, comm.any(lost), beforeRebuild)) {
+  if (neighbors_.update(system_, comm.any(moved.removed), moved.largestMove2, beforeRebuild)) {
     rollback_.permute(neighbors_.lastPermutation());
   }
   computeForces(context, output && virialForThermo_);

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/communicator.h"
 #include "core/error.h"
@@ -83,49 +86,78 @@ void checkReadyToRun(const System& system, const PhysicsConfig& config) {
 }
 
 namespace {
-// What one pass over the owned particles finds: the sum of every position, velocity, density
-// (and energy) component, finite exactly when each is (short of an overflow of finite values,
-// which the scan of reportNonFinite then reports as nothing), and how many particles lie
-// outside a fixed face of the box (with `faces`).
+// What one pass over the owned particles finds: the sum of every component it reads, finite
+// exactly when each is (short of an overflow of finite values, which the scan of
+// reportNonFinite then reports as nothing); after a move also how many particles lie outside
+// a fixed face of the box and the largest squared move since the last neighbour build.
 struct ParticleScan {
   double sum = 0.0;
   std::int64_t outside = 0;
+  double largestMove2 = 0.0;
 };
 
-// All of it in one parallel region, since each region costs every thread a barrier.
-ParticleScan scanParticles(const System& system, bool energy, bool faces) {
+// All of it in one parallel region, since each region costs every thread a barrier. After a
+// move: x, v, ρ (and e), the faces and the moves; at the end of a step only v, ρ (and e), since
+// positions change only in the integrators' first half.
+template <int Dim, bool AfterMove>
+ParticleScan scanParticles(const System& system, bool energy) {
   const Particles& P = system.particles;
   const std::int64_t n = static_cast<std::int64_t>(P.owned());
-  double sum = 0.0;
+  const auto x = P.x.pointers(), v = P.v.pointers();
+  const VectorField& atBuild = system.lastBuild.positions;
+  // A build always precedes a move; a record of other particles (none yet) counts as moved.
+  const bool moves = AfterMove && atBuild.size() == P.owned() && atBuild.dimension() == Dim;
+  const auto b = atBuild.pointers();
+  std::array<double, 3> lo{}, hi{};
+  for (int d = 0; d < Dim; ++d) {
+    const bool fixed = system.box.boundary[d] == BoundaryKind::Fixed;
+    lo[d] = fixed ? system.box.lo[d] : -std::numeric_limits<double>::infinity();
+    hi[d] = fixed ? system.box.hi[d] : std::numeric_limits<double>::infinity();
+  }
+  const double *x0 = x[0], *x1 = x[1], *x2 = x[2], *v0 = v[0], *v1 = v[1], *v2 = v[2];
+  const double *b0 = moves ? b[0] : x0, *b1 = moves ? b[1] : x1, *b2 = moves ? b[2] : x2;
+  const double* rho = P.rho.data();
+  double sum = 0.0, largest = 0.0;
   std::int64_t outside = 0;
-#pragma omp parallel reduction(+ : sum, outside)
+#pragma omp parallel reduction(+ : sum, outside) reduction(max : largest)
   {
     const IndexShare share = threadShare(n);
-    for (int d = 0; d < P.dimension(); ++d) {
-      const double* x = P.x.component(d).data();
-      const double* v = P.v.component(d).data();
-      if (faces && system.box.boundary[d] == BoundaryKind::Fixed) {
-        const double lo = system.box.lo[d], hi = system.box.hi[d];
-#pragma omp simd reduction(+ : sum, outside)
-        for (std::int64_t i = share.begin; i < share.end; ++i) {
-          sum += x[i] + v[i];
-          outside += !(x[i] >= lo && x[i] < hi);
+    if constexpr (AfterMove) {
+#pragma omp simd reduction(+ : sum, outside) reduction(max : largest)
+      for (std::int64_t i = share.begin; i < share.end; ++i) {
+        const double d0 = x0[i] - b0[i], d1 = x1[i] - b1[i];
+        double moved2 = d0 * d0 + d1 * d1;
+        sum += x0[i] + v0[i] + x1[i] + v1[i] + rho[i];
+        outside += !(x0[i] >= lo[0] && x0[i] < hi[0]) + !(x1[i] >= lo[1] && x1[i] < hi[1]);
+        if constexpr (Dim == 3) {
+          const double d2 = x2[i] - b2[i];
+          moved2 += d2 * d2;
+          sum += x2[i] + v2[i];
+          outside += !(x2[i] >= lo[2] && x2[i] < hi[2]);
         }
-      } else {
+        largest = std::max(largest, moved2);
+      }
+    } else {
 #pragma omp simd reduction(+ : sum)
-        for (std::int64_t i = share.begin; i < share.end; ++i) sum += x[i] + v[i];
+      for (std::int64_t i = share.begin; i < share.end; ++i) {
+        sum += v0[i] + v1[i] + rho[i];
+        if constexpr (Dim == 3) sum += v2[i];
       }
     }
-    const double* rho = P.rho.data();
-#pragma omp simd reduction(+ : sum)
-    for (std::int64_t i = share.begin; i < share.end; ++i) sum += rho[i];
     if (energy) {
       const double* e = P.e.data();
 #pragma omp simd reduction(+ : sum)
       for (std::int64_t i = share.begin; i < share.end; ++i) sum += e[i];
     }
   }
-  return {sum, outside};
+  if (AfterMove && !moves) largest = std::numeric_limits<double>::infinity();
+  return {sum, outside, largest};
+}
+
+template <bool AfterMove>
+ParticleScan scanParticles(const System& system, bool energy) {
+  return system.particles.dimension() == 3 ? scanParticles<3, AfterMove>(system, energy)
+                                           : scanParticles<2, AfterMove>(system, energy);
 }
 
 // Only after the sum was not finite: the particle and the quantity.
@@ -184,13 +216,15 @@ bool removeOutside(System& system, const std::function<void()>& beforeRemoval) {
 }  // namespace
 
 void checkFinite(const System& system, bool energy) {
-  if (!std::isfinite(scanParticles(system, energy, false).sum)) reportNonFinite(system, energy);
+  if (!std::isfinite(scanParticles<false>(system, energy).sum)) reportNonFinite(system, energy);
 }
 
-bool checkMovedParticles(System& system, bool energy, const std::function<void()>& beforeRemoval) {
-  const ParticleScan scan = scanParticles(system, energy, true);
+MoveCheck checkMovedParticles(System& system, bool energy,
+                              const std::function<void()>& beforeRemoval) {
+  const ParticleScan scan = scanParticles<true>(system, energy);
   if (!std::isfinite(scan.sum)) reportNonFinite(system, energy);
-  return scan.outside > 0 && removeOutside(system, beforeRemoval);
+  const bool removed = scan.outside > 0 && removeOutside(system, beforeRemoval);
+  return {removed, scan.largestMove2};
 }
 
 }  // namespace sph

@@ -18,15 +18,25 @@ double listCutoff(const System& system);
 // tensCorr's Δp: the value given, else the lattice's nearest spacing.
 double resolveDeltaP(const System& system);
 
-// Non-finite positions, velocities or energies, or a density that is not a positive finite
-// number, are a RunError naming the step, the particle and the quantity.
+// At the end of a step: a non-finite velocity, density or energy is a RunError naming the
+// step, the particle and the quantity. Positions change only in the integrators' first half
+// (initialIntegrate, postIntegrate), which checkMovedParticles checks, so they are not read.
 void checkFinite(const System& system, bool energy);
 
-// After a move, in one pass over the particles: checkFinite, then particles that left a fixed
-// boundary are a RunError naming the particle and the face, or are removed and counted under
-// thermo_modify lost ignore; returns true when particles were removed (the neighbour list must
-// be rebuilt); `beforeRemoval` is called just before.
-bool checkMovedParticles(System& system, bool energy,
-                         const std::function<void()>& beforeRemoval = {});
+// What checkMovedParticles found: whether particles were removed (the neighbour list must be
+// rebuilt), and the largest squared move of a particle since the last neighbour build
+// (NeighborManager::update; infinite where the build recorded other particles).
+struct MoveCheck {
+  bool removed = false;
+  double largestMove2 = 0.0;
+};
+
+// After a move, in one pass over the particles: non-finite positions, velocities, densities or
+// energies are a RunError as for checkFinite, then particles that left a fixed boundary are a
+// RunError naming the particle and the face, or are removed and counted under thermo_modify
+// lost ignore (`beforeRemoval` is called just before); and each particle's move since the
+// last build, so that the rebuild check needs no pass of its own.
+MoveCheck checkMovedParticles(System& system, bool energy,
+                              const std::function<void()>& beforeRemoval = {});
 
 }  // namespace sph
