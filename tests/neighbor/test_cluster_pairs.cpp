@@ -89,17 +89,24 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
         const ClusterPairs& clusters = ranges.clusters();
         REQUIRE(clusters.chunks().size() > 2);  // pairs across chunks are met
         const size_t n = P.size();
+        // The pairs within the cutoff, once for both ways of taking the tiles.
+        std::vector<std::uint8_t> within(P.owned() * n, 0);
+        const auto x = std::as_const(P.x).pointers();
+        for (size_t p = 0; p < P.owned(); ++p) {
+          for (size_t q = 0; q < n; ++q) {
+            within[p * n + q] = q != p && distance2(x, dimension, p, q) < cutoff * cutoff;
+          }
+        }
         for (bool pairLoop : {false, true}) {
           INFO((pairLoop ? "as the pair loop takes the tiles" : "each side's own share"));
           const std::vector<std::uint8_t> shares = shareCounts(ranges, n, pairLoop);
           size_t pairs = 0;
-          const auto x = std::as_const(P.x).pointers();
           for (size_t p = 0; p < P.owned(); ++p) {
             for (size_t q = 0; q < n; ++q) {
               const std::uint8_t count = shares[p * n + q];
               if (count > 1)
                 FAIL("particle " << p << " gets its pair with " << q << " " << +count << " times");
-              if (q == p || distance2(x, dimension, p, q) >= cutoff * cutoff) continue;
+              if (!within[p * n + q]) continue;
               ++pairs;
               if (count != 1) FAIL("particle " << p << " misses its pair with " << q);
             }
