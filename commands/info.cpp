@@ -3,6 +3,8 @@
 
 #include "app/session.h"
 #include "commands/commands.h"
+#include "core/communicator.h"
+#include "core/memory_budget.h"
 #include "run/one_mass.h"
 #include "run/pair_style_fixes.h"
 #include "shell/args.h"
@@ -66,6 +68,46 @@ std::string fixesText(const System& s) {
   return out;
 }
 
+// Bytes a particle: the particle store field by field, the positions the neighbour check
+// compares with, what the last run kept besides, and the process's peak (this rank's).
+std::string memoryText(const System& s) {
+  const Particles& P = s.particles;
+  const double n = static_cast<double>(P.owned());
+  const auto perParticle = [](double bytes, double particles) {
+    return particles > 0 ? fmt::format("{:.0f}", bytes / particles) : std::string("-");
+  };
+  double store = 0.0;
+  std::string fields;
+  P.forEachFieldBytes([&](const char* name, size_t bytes) {
+    store += static_cast<double>(bytes);
+    fields += fmt::format("{}{} {}", fields.empty() ? "" : ", ", name, perParticle(bytes, n));
+  });
+  std::string out = fmt::format(
+      "memory: {} owned particles{}; bytes a particle (capacity held over owned particles):\n"
+      "  particle store {} ({}): {}\n"
+      "  positions at the last neighbour build {}\n",
+      P.owned(), world().parallel() ? " on this rank" : "", perParticle(store, n), bytesText(store),
+      fields, perParticle(static_cast<double>(s.lastBuild.positions.capacityBytes()), n));
+  const RunMemory& run = s.lastRunMemory;
+  if (!run.parts.empty()) {
+    const double particles = static_cast<double>(run.particles);
+    std::string parts;
+    double total = 0.0;
+    for (const RunMemory::Part& part : run.parts) {
+      total += static_cast<double>(part.bytes);
+      parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", part.name,
+                           perParticle(static_cast<double>(part.bytes), particles));
+    }
+    out += fmt::format("  the last run ({} particles) kept {} ({}): {}\n", run.particles,
+                       perParticle(total, particles), bytesText(total), parts);
+  }
+  if (const auto peak = peakResidentBytes()) {
+    out += fmt::format("  peak resident set of the process {} ({} a particle)\n", bytesText(*peak),
+                       perParticle(*peak, n));
+  }
+  return out;
+}
+
 std::string variablesText(const Session& session) {
   const auto& all = session.variables().all();
   if (all.empty()) return "variables: none\n";
@@ -78,9 +120,10 @@ std::string variablesText(const Session& session) {
 
 void run(Session& session, const Args& args) {
   std::vector<size_t> topics;
-  const std::vector<std::string_view> names{"system", "particles", "fixes", "pairs", "variables"};
+  const std::vector<std::string_view> names{"system", "particles", "fixes",
+                                            "pairs",  "variables", "memory"};
   for (size_t i = 1; i < args.size(); ++i) {
-    topics.push_back(args.choice(i, names, "system, particles, fixes, pairs or variables"));
+    topics.push_back(args.choice(i, names, "system, particles, fixes, pairs, variables or memory"));
   }
   if (topics.empty()) topics = {0, 1, 2, 3, 4};
   const System& s = session.system();
@@ -112,6 +155,9 @@ void run(Session& session, const Args& args) {
       case 4:
         out += variablesText(session);
         break;
+      case 5:
+        out += memoryText(s);
+        break;
     }
   }
   out.pop_back();
@@ -123,21 +169,28 @@ Entry infoEntry() {
   return {EntryKind::Command,
           "info",
           "show what is configured now",
-          "info [system|particles|fixes|pairs|variables ...]",
+          "info [system|particles|fixes|pairs|variables|memory ...]",
           R"help(Prints the current state: the system (units, dimension, step, time, timestep), the
 particles and groups, the fixes, the pair style with all its parameters, and the variables.
-Without a topic it prints them all. Under the pair style, "pair loop" names the loop a run
+Without a topic it prints these five. Under the pair style, "pair loop" names the loop a run
 would take: kernel, dimension, over cluster pairs (without the pairs of types that
 pair_coeff leaves out), and whether the scene's terms have a compiled loop of their own or
 take the slower generic one. "one particle mass" says that every particle has the same mass,
 so that the compiled loop leaves the masses out of its sums, which makes it faster.
 
+"memory" (only when asked for) gives the bytes a particle of each field of the particle
+store (the capacity its array holds over the owned particles), of the positions the
+neighbour check compares with, of what the last run kept besides (its rollback copy, its
+neighbour structures and the pair loop's arrays, at the run's end) and the process's peak
+resident set. On several MPI ranks, rank 0's.
+
 LAMMPS's info takes other categories (computes, dumps, groups, regions,
-communication, ...); sph takes these five and refuses the others with an error.
+communication, ...); sph takes these six and refuses the others with an error.
 
 Examples:
   info
-  info pairs variables)help",
+  info pairs variables
+  info memory)help",
           run};
 }
 

@@ -11,15 +11,21 @@
 namespace sph {
 
 namespace {
-std::optional<double> memAvailable() {
-  std::ifstream in("/proc/meminfo");
-  std::string key, unit;
-  double value = 0.0;
-  while (in >> key >> value) {
-    std::getline(in, unit);
-    if (key == "MemAvailable:") return value * 1024.0;  // the file's unit is kB (KiB)
+// A "Key: value kB" line of a /proc file, in bytes.
+std::optional<double> procKilobytes(const char* file, const std::string& wanted) {
+  std::ifstream in(file);
+  // Line by line: other lines (Name:, State:) hold words, not numbers.
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string key;
+    double value = 0.0;
+    if (fields >> key >> value && key == wanted) return value * 1024.0;  // unit: kB (KiB)
   }
   return std::nullopt;
+}
+
+std::optional<double> memAvailable() {
+  return procKilobytes("/proc/meminfo", "MemAvailable:");
 }
 
 // Room under this process's cgroup v2 limit: memory.max - memory.current of its own group.
@@ -50,6 +56,10 @@ std::optional<AvailableMemory> availableMemory() {
   }
   if (system) return AvailableMemory{*system, "MemAvailable"};
   return std::nullopt;
+}
+
+std::optional<double> peakResidentBytes() {
+  return procKilobytes("/proc/self/status", "VmHWM:");
 }
 
 std::string bytesText(double bytes) {

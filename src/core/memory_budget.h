@@ -22,6 +22,10 @@ std::optional<AvailableMemory> availableMemory();
 // so that all refuse or none does.
 std::optional<std::string> memoryRefusal(double bytes, const std::string& what);
 
+// The most memory this process has had resident (VmHWM of /proc/self/status), or nullopt
+// where that cannot be read.
+std::optional<double> peakResidentBytes();
+
 // "1.5 GB", "820 MB": bytes for people (powers of 1000, as free -h --si).
 std::string bytesText(double bytes);
 

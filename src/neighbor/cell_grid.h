@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/capacity_bytes.h"
 #include "particles/particles.h"
 
 namespace sph {
@@ -44,6 +45,12 @@ class CellGrid {
   double cellWidth(int d) const { return 1.0 / invCell_[d]; }
   const std::vector<std::uint32_t>& start() const { return start_; }
   const std::vector<std::uint32_t>& order() const { return order_; }
+
+  // The bytes it holds (`info memory`).
+  size_t memoryBytes() const {
+    return capacityBytes(start_) + capacityBytes(order_) + capacityBytes(columnRank_) +
+           capacityBytes(columnAt_);
+  }
 
  private:
   void numberColumns(int dimension);

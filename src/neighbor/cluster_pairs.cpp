@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 
+#include "core/capacity_bytes.h"
 namespace sph {
 
 namespace {
@@ -247,6 +248,17 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
   tilePairs_ = pairs;
   rowsBefore_.assign(chunks_.size() + 1, 0);
   for (size_t k = 0; k < chunks_.size(); ++k) rowsBefore_[k + 1] = rowsBefore_[k] + chunks_[k].rows;
+}
+
+size_t ClusterPairs::memoryBytes() const {
+  size_t bytes = capacityBytes(clusterStart_) + capacityBytes(tileBegin_) +
+                 capacityBytes(newtonEnd_) + capacityBytes(tileEnd_) + capacityBytes(slotCluster_) +
+                 capacityBytes(rowsBefore_) + chunks_.capacity() * sizeof(Chunk);
+  for (const Chunk& chunk : chunks_) {
+    bytes += capacityBytes(chunk.tiles) + capacityBytes(chunk.reach) +
+             capacityBytes(chunk.exportSlot) + capacityBytes(chunk.imports);
+  }
+  return bytes;
 }
 
 ClusterPairs::ChunkRange ClusterPairs::threadChunks(int thread, int threads) const {

@@ -99,6 +99,9 @@ class ClusterPairs {
     return {first, lo, lo + static_cast<int>(clusterStart_[j + 1] - start)};
   }
 
+  // The bytes it holds (`info memory`).
+  size_t memoryBytes() const;
+
   // The pairs the pair loop's tiles compute (reaching i particles × kClusterSize lanes, masked
   // ones included).
   std::uint64_t tilePairs() const { return tilePairs_; }

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/capacity_bytes.h"
 #include "neighbor/cell_grid.h"
 #include "particles/particles.h"
 
@@ -21,6 +22,9 @@ class NeighborList {
   const std::uint32_t* end(size_t i) const { return neighbors_.data() + offsets_[i + 1]; }
   size_t pairs() const { return neighbors_.size(); }
   double cutoff() const { return cutoff_; }
+
+  // The bytes it holds (`info memory`).
+  size_t memoryBytes() const { return capacityBytes(offsets_) + capacityBytes(neighbors_); }
 
  private:
   std::vector<std::uint64_t> offsets_;

@@ -28,6 +28,8 @@ class NeighborRanges {
   // Which build this is, unique over every NeighborRanges of the process (0: none yet), so
   // that structures derived from one build know when they are stale.
   std::uint64_t generation() const { return generation_; }
+  // The bytes it holds (`info memory`).
+  size_t memoryBytes() const { return grid_.memoryBytes() + clusters_.memoryBytes(); }
 
   // The cells the sort uses (also for ordering owned particles in memory the same way): in 3D
   // from the cutoff and the owned particles' mean volume m/rho, columns from one cutoff down

@@ -97,6 +97,20 @@ class Particles {
   void forEachField(F&& f) const {
     const_cast<Particles&>(*this).forEachField([&f](const auto& field) { f(field); });
   }
+  // f(name, bytes) for each field of forEachField (a vector field's components together),
+  // the bytes it holds (capacity): the memory report (`info memory`). A test checks that the
+  // two lists hold the same bytes.
+  template <typename F>
+  void forEachFieldBytes(F&& f) const {
+    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    f("id", bytes(id)), f("type", bytes(type)), f("groupMask", bytes(groupMask));
+    f("x", x.capacityBytes()), f("v", v.capacityBytes());
+    f("mass", bytes(mass)), f("rho", bytes(rho)), f("e", bytes(e)), f("cv", bytes(cv));
+    f("image", bytes(image[0]) + bytes(image[1]) + bytes(image[2]));
+    f("f", this->f.capacityBytes()), f("p", bytes(p)), f("drho", bytes(drho));
+    f("de", bytes(de)), f("c", bytes(soundSpeed)), f("vHalf", vHalf.capacityBytes());
+    f("rhoHalf", bytes(rhoHalf)), f("eHalf", bytes(eHalf));
+  }
 
  private:
   void resizeAll(size_t n);

@@ -87,6 +87,11 @@ class VectorField {
     for (int d = 0; d < dimension_; ++d) f(c_[d]);
   }
 
+  // The bytes its component arrays hold (their capacity, the unused z of 2D included).
+  size_t capacityBytes() const {
+    return (c_[0].capacity() + c_[1].capacity() + c_[2].capacity()) * sizeof(double);
+  }
+
   bool operator==(const VectorField& other) const {
     return dimension_ == other.dimension_ && c_ == other.c_;
   }

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/capacity_bytes.h"
 #include "neighbor/neighbor_list.h"
 #include "neighbor/neighbor_ranges.h"
 #include "parallel/balance_params.h"
@@ -57,6 +58,11 @@ class NeighborManager {
   double candidatePairs() const;
   std::int64_t builds() const { return builds_; }
   double skin() const { return skin_; }
+  // The bytes its structures hold (`info memory`): the cluster pairs and sort, the index list
+  // where a fix reads it, the last rebuild's permutation.
+  size_t memoryBytes() const {
+    return ranges_.memoryBytes() + list_.memoryBytes() + capacityBytes(lastPermutation_);
+  }
 
  private:
   bool due(const System& system, double largestMove2) const;

@@ -346,6 +346,10 @@ void Runner::run(std::int64_t steps, bool firstChunk, bool lastChunk, RunTotals&
   }
   log.clearProgress();
   neighbors_.finish(system_, true);
+  system_.lastRunMemory = {{{"rollback copy", rollback_.memoryBytes()},
+                            {"neighbour structures", neighbors_.memoryBytes()},
+                            {"pair arrays", pairArrays_.memoryBytes()}},
+                           system_.particles.owned()};
   totals.builds += neighbors_.builds();
   totals.fasterThreadSteps += threads.fasterReducedSteps();
   if (threads.loadReducedSteps() > 0) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/capacity_bytes.h"
 namespace sph {
 
 namespace {
@@ -77,6 +78,13 @@ void StepRollback::saveWhole(const Particles& P) {
   W.clearGhosts();
   putBack(x_, W.x), putBack(v_, W.v), putBack(rho_, W.rho), putBack(p_, W.p);
   if (energy_) putBack(e_, W.e);
+}
+
+size_t StepRollback::memoryBytes() const {
+  size_t bytes = x_.capacityBytes() + v_.capacityBytes() + capacityBytes(rho_) + capacityBytes(e_) +
+                 capacityBytes(p_) + capacityBytes(scratch_);
+  if (whole_) whole_->forEachFieldBytes([&bytes](const char*, size_t b) { bytes += b; });
+  return bytes;
 }
 
 void StepRollback::restore(Particles& P) {

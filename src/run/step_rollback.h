@@ -22,6 +22,8 @@ class StepRollback {
   void saveWhole(const Particles& particles);
   // Puts the saved state back.
   void restore(Particles& particles);
+  // The bytes the copy holds (`info memory`).
+  size_t memoryBytes() const;
 
  private:
   VectorField x_, v_;

@@ -2,6 +2,7 @@
 #include <array>
 #include <vector>
 
+#include "core/capacity_bytes.h"
 #include "particles/particles.h"
 
 namespace sph {
@@ -42,6 +43,13 @@ struct PairArrays {
   // The reactions a chunk's pairs with later chunks give those chunks' clusters, per export
   // slot (pair_loop::slotReactions), which they add once every chunk is done.
   std::vector<double> exports;
+  // The bytes all of these hold (`info memory`).
+  size_t memoryBytes() const {
+    return capacityBytes(x) + capacityBytes(v) + capacityBytes(rho) + capacityBytes(mass) +
+           capacityBytes(pOverRho2) + capacityBytes(tensileR) + capacityBytes(soundSpeed) +
+           capacityBytes(volume) + capacityBytes(e) + capacityBytes(halfL) +
+           capacityBytes(moments) + capacityBytes(reactions) + capacityBytes(exports);
+  }
 
   struct Needs {
     bool velocity = false, tensile = false, soundSpeed = false, volume = false;  // volume: m/ρ

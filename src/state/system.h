@@ -19,6 +19,7 @@
 #include "state/config_journal.h"
 #include "state/dump.h"
 #include "state/fix.h"
+#include "state/memory_report.h"
 #include "state/restart_settings.h"
 #include "state/thermo_settings.h"
 
@@ -59,6 +60,7 @@ struct System {
   std::vector<std::unique_ptr<Dump>> dumps;
   NeighborSettings neighbor;
   NeighborBuildRecord lastBuild;  // how the last run left its neighbour structures
+  RunMemory lastRunMemory;        // what the last run kept besides the store (info memory)
   ThermoSettings thermo;
   RestartSettings restart;  // restart N FILE...
   ConfigJournal journal;    // the configuration commands, for restart files

@@ -88,7 +88,7 @@ TEST_CASE("bad lines give one exact ERROR line each", "[errors]") {
        "[else \"CMD\" ...], got 2 arguments"},
       {"if \"1\" then \"print a\" else", "ERROR: if: expected a command after else, got nothing"},
       {"info everything",
-       "ERROR: info: expected system, particles, fixes, pairs or variables, got 'everything'"},
+       "ERROR: info: expected system, particles, fixes, pairs, variables or memory, got 'everything'"},
       {"include /nonexistent/file.sph",
        "ERROR: include: cannot open input file '/nonexistent/file.sph': No such file or directory"},
       {"label", "ERROR: label: expected one label name, got 0 arguments"},
