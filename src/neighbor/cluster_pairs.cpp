@@ -121,6 +121,8 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
   };
   const int yReach = columnsWithin(1), zReach = dimension == 3 ? columnsWithin(2) : 0;
   const std::int64_t chunkCount = static_cast<std::int64_t>(chunks_.size());
+  // Per chunk, the j-cluster of each of its export slots, in cluster order.
+  std::vector<std::vector<std::uint32_t>> slotClusters(chunks_.size());
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
   for (std::int64_t k = 0; k < chunkCount; ++k) {
@@ -129,7 +131,8 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
     std::vector<std::uint8_t> othersReach;
     chunk.tiles.clear(), chunk.reach.clear(), chunk.exportSlot.clear(), chunk.rows = 0;
     // Until the slots are numbered: the j-cluster of each export tile.
-    std::vector<std::uint32_t> exported;
+    std::vector<std::uint32_t>& exported = slotClusters[static_cast<size_t>(k)];
+    exported.clear();
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       const Bounds& box = bounds[c];
       const auto [y, z] = grid.columnCell(columnOf[c]);
@@ -206,41 +209,32 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
       }
       tileEnd_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
     }
-    // One slot per j-cluster the chunk exports to, in cluster order; for now numbered within
-    // the chunk (the chunks' counts are not known yet).
+    // One slot per j-cluster the chunk exports to, in cluster order, numbered within the chunk
+    // (Chunk::firstSlot adds the chunks before it), the first of its tiles marked.
     std::sort(exported.begin(), exported.end());
     exported.erase(std::unique(exported.begin(), exported.end()), exported.end());
+    std::vector<bool> written(exported.size(), false);
     for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
       for (std::uint32_t t = newtonEnd_[c]; t < tileEnd_[c]; ++t) {
         std::uint32_t& how = chunk.exportSlot[t];
         if (how == kOwnShare || how == kFromOtherSide) continue;
-        how = static_cast<std::uint32_t>(std::lower_bound(exported.begin(), exported.end(), how) -
-                                         exported.begin());
-      }
-    }
-    chunk.imports = std::move(exported);  // the slots' j-clusters, until numbered below
-  }
-  // The slots numbered over all chunks, in chunk order, and each chunk's imports: the slots
-  // whose j-cluster it holds, in ascending order.
-  slotCluster_.clear();
-  for (Chunk& chunk : chunks_) {
-    chunk.firstSlot = static_cast<std::uint32_t>(slotCluster_.size());
-    slotCluster_.insert(slotCluster_.end(), chunk.imports.begin(), chunk.imports.end());
-    chunk.endSlot = static_cast<std::uint32_t>(slotCluster_.size());
-    std::vector<bool> written(chunk.imports.size(), false);
-    chunk.imports.clear();
-    for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
-      for (std::uint32_t t = newtonEnd_[c]; t < tileEnd_[c]; ++t) {
-        std::uint32_t& how = chunk.exportSlot[t];
-        if (how == kOwnShare || how == kFromOtherSide) continue;
-        const std::uint32_t local = how;
-        how = local + chunk.firstSlot;
+        const auto local = static_cast<std::uint32_t>(
+            std::lower_bound(exported.begin(), exported.end(), how) - exported.begin());
+        how = local;
         if (!written[local]) {
           written[local] = true;
           how |= kFirstOfSlot;
         }
       }
     }
+  }
+  // The slots numbered over all chunks, in chunk order, and each chunk's imports: the slots
+  // whose j-cluster it holds, in ascending order.
+  slotCluster_.clear();
+  for (size_t k = 0; k < chunks_.size(); ++k) {
+    chunks_[k].firstSlot = static_cast<std::uint32_t>(slotCluster_.size());
+    slotCluster_.insert(slotCluster_.end(), slotClusters[k].begin(), slotClusters[k].end());
+    chunks_[k].imports.clear();
   }
   for (size_t slot = 0; slot < slotCluster_.size(); ++slot) {
     chunks_[chunkOf[slotCluster_[slot]]].imports.push_back(static_cast<std::uint32_t>(slot));

@@ -49,13 +49,13 @@ class ClusterPairs {
     // holds the skin) and skip it.
     std::vector<std::uint8_t> reach;
     // Per tile of another chunk (in [newtonEnd, tileEnd) of its cluster), how the pair loop
-    // takes it: an export slot, perhaps with kFirstOfSlot (the j-cluster's chunk is later),
-    // kFromOtherSide (it is earlier: the pair loop meets the tile from there) or kOwnShare
-    // (the j-cluster holds ghosts only, which keep no sums). Entries of the chunk's own tiles
-    // are kOwnShare and unused.
+    // takes it: an export slot, counted from firstSlot, perhaps with kFirstOfSlot (the
+    // j-cluster's chunk is later), kFromOtherSide (it is earlier: the pair loop meets the tile
+    // from there) or kOwnShare (the j-cluster holds ghosts only, which keep no sums). Entries
+    // of the chunk's own tiles are kOwnShare and unused.
     std::vector<std::uint32_t> exportSlot;
-    std::uint32_t firstSlot = 0, endSlot = 0;  // the chunk's export slots
-    std::vector<std::uint32_t> imports;        // earlier chunks' slots for this chunk, ascending
+    std::uint32_t firstSlot = 0;         // the chunk's first export slot
+    std::vector<std::uint32_t> imports;  // earlier chunks' slots for this chunk, ascending
     // The reaching i particles over the tiles the pair loop computes: the chunk's work.
     std::uint64_t rows = 0;
   };

@@ -102,14 +102,13 @@ class Particles {
   // two lists hold the same bytes.
   template <typename F>
   void forEachFieldBytes(F&& f) const {
-    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    f("id", bytes(id)), f("type", bytes(type)), f("groupMask", bytes(groupMask));
-    f("x", x.capacityBytes()), f("v", v.capacityBytes());
-    f("mass", bytes(mass)), f("rho", bytes(rho)), f("e", bytes(e)), f("cv", bytes(cv));
-    f("image", bytes(image[0]) + bytes(image[1]) + bytes(image[2]));
-    f("f", this->f.capacityBytes()), f("p", bytes(p)), f("drho", bytes(drho));
-    f("de", bytes(de)), f("c", bytes(soundSpeed)), f("vHalf", vHalf.capacityBytes());
-    f("rhoHalf", bytes(rhoHalf)), f("eHalf", bytes(eHalf));
+    f("id", capacityBytes(id)), f("type", capacityBytes(type));
+    f("groupMask", capacityBytes(groupMask)), f("x", x.capacityBytes()), f("v", v.capacityBytes());
+    f("mass", capacityBytes(mass)), f("rho", capacityBytes(rho)), f("e", capacityBytes(e));
+    f("cv", capacityBytes(cv)), f("image", capacityBytes(image)), f("f", this->f.capacityBytes());
+    f("p", capacityBytes(p)), f("drho", capacityBytes(drho)), f("de", capacityBytes(de));
+    f("c", capacityBytes(soundSpeed)), f("vHalf", vHalf.capacityBytes());
+    f("rhoHalf", capacityBytes(rhoHalf)), f("eHalf", capacityBytes(eHalf));
   }
 
  private:

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/capacity_bytes.h"
+
 namespace sph {
 
 using Vec3 = Eigen::Vector3d;
@@ -88,9 +90,7 @@ class VectorField {
   }
 
   // The bytes its component arrays hold (their capacity, the unused z of 2D included).
-  size_t capacityBytes() const {
-    return (c_[0].capacity() + c_[1].capacity() + c_[2].capacity()) * sizeof(double);
-  }
+  size_t capacityBytes() const { return sph::capacityBytes(c_); }
 
   bool operator==(const VectorField& other) const {
     return dimension_ == other.dimension_ && c_ == other.c_;

@@ -209,6 +209,26 @@ class PairTerms {
     sums.f0 += f0, sums.f1 += f1, sums.f2 += f2, sums.drho += drho, sums.de += de;
   }
 
+  // to[at] = from[k] (Set) or += for each field this loop sums: a tile's reactions into the
+  // sums or into an export slot, and an export slot into the sums.
+  template <bool Set = false>
+  [[gnu::always_inline]] static void addFields(const Reactions& to, std::int64_t at,
+                                               const Reactions& from, std::int64_t k) {
+    const auto put = [](double& into, double value) {
+      if constexpr (Set) {
+        into = value;
+      } else {
+        into += value;
+      }
+    };
+    if constexpr (momentum) {
+      put(to.f0[at], from.f0[k]), put(to.f1[at], from.f1[k]);
+      if constexpr (z) put(to.f2[at], from.f2[k]);
+    }
+    if constexpr (density) put(to.drho[at], from.drho[k]);
+    if constexpr (energy) put(to.de[at], from.de[k]);
+  }
+
   // A tile of the cluster-pair traversal (ClusterPairs): the centres of one i-cluster, at sorted
   // positions iStart + i for the bits i of `reach` (those within reach of the j-cluster), against
   // the kTile entries of a j-cluster's window starting at `window`, of which lanes lo .. hi - 1
@@ -269,31 +289,16 @@ class PairTerms {
       // Only the cluster's own lanes: the others may belong to a chunk another thread sums.
       // A full cluster, nearly every one, as one vector per field (a loop from lo to hi is
       // compiled with remainders).
+      const Reactions r{r0, r1, r2, rRho, rE};
       const std::int64_t offset = exported ? 0 : window;
-      const auto addReactions = [&](std::int64_t k) {
-        const std::int64_t b = offset + k;
-        if constexpr (momentum) {
-          out.f0[b] += r0[k], out.f1[b] += r1[k];
-          if constexpr (z) out.f2[b] += r2[k];
-        }
-        if constexpr (density) out.drho[b] += rRho[k];
-        if constexpr (energy) out.de[b] += rE[k];
-      };
       if (first) {
 #pragma omp simd simdlen(kTile)
-        for (std::int64_t k = 0; k < kTile; ++k) {
-          if constexpr (momentum) {
-            out.f0[k] = r0[k], out.f1[k] = r1[k];
-            if constexpr (z) out.f2[k] = r2[k];
-          }
-          if constexpr (density) out.drho[k] = rRho[k];
-          if constexpr (energy) out.de[k] = rE[k];
-        }
+        for (std::int64_t k = 0; k < kTile; ++k) addFields<true>(out, k, r, k);
       } else if (exported || (lo == 0 && hi == kTile)) {
 #pragma omp simd simdlen(kTile)
-        for (std::int64_t k = 0; k < kTile; ++k) addReactions(k);
+        for (std::int64_t k = 0; k < kTile; ++k) addFields(out, offset + k, r, k);
       } else {
-        for (std::int64_t k = lo; k < hi; ++k) addReactions(k);
+        for (std::int64_t k = lo; k < hi; ++k) addFields(out, offset + k, r, k);
       }
     }
   }
@@ -328,7 +333,7 @@ class PairTerms {
       if (how == ClusterPairs::kFromOtherSide) continue;
       const ClusterPairs::Window w = pairs.window(chunk.tiles[t], entries);
       if (own || how != ClusterPairs::kOwnShare) {
-        const std::uint32_t slot = how & ~ClusterPairs::kFirstOfSlot;
+        const std::uint32_t slot = chunk.firstSlot + (how & ~ClusterPairs::kFirstOfSlot);
         tile<true>(centres, iStart, chunk.reach[t], w.first, w.lo, w.hi, acc,
                    own ? out : slotReactions(exports, slot), !own,
                    !own && (how & ClusterPairs::kFirstOfSlot));
@@ -506,21 +511,16 @@ void clusterLoop(const LoopData& d) {
       for (std::uint32_t slot : chunk.imports) {
         const Reactions in = Evaluator::slotReactions(d.exports, slot);
         const ClusterPairs::Window w = pairs.window(pairs.slotCluster(slot), entries);
-        const auto add = [&](std::int64_t lane) {
-          const std::int64_t b = w.first + lane;
-          if constexpr (Evaluator::momentum) {
-            out.f0[b] += in.f0[lane], out.f1[b] += in.f1[lane];
-            if constexpr (z) out.f2[b] += in.f2[lane];
-          }
-          if constexpr (density) out.drho[b] += in.drho[lane];
-          if constexpr (energy) out.de[b] += in.de[lane];
-        };
         // A full cluster as one vector per field, as in the tiles.
         if (w.lo == 0 && w.hi == Evaluator::kTile) {
 #pragma omp simd simdlen(Evaluator::kTile)
-          for (std::int64_t lane = 0; lane < Evaluator::kTile; ++lane) add(lane);
+          for (std::int64_t lane = 0; lane < Evaluator::kTile; ++lane) {
+            Evaluator::addFields(out, w.first + lane, in, lane);
+          }
         } else {
-          for (std::int64_t lane = w.lo; lane < w.hi; ++lane) add(lane);
+          for (std::int64_t lane = w.lo; lane < w.hi; ++lane) {
+            Evaluator::addFields(out, w.first + lane, in, lane);
+          }
         }
       }
       terms.storeSorted(d.P, order, pairs.clusterStart(chunk.firstCluster),

@@ -54,7 +54,8 @@ std::vector<std::uint8_t> shareCounts(const NeighborRanges& ranges, size_t n, bo
           const std::uint32_t how = chunk.exportSlot[t];
           if (how == ClusterPairs::kFromOtherSide) continue;
           newton = how != ClusterPairs::kOwnShare;
-          if (newton && clusters.slotCluster(how & ~ClusterPairs::kFirstOfSlot) != j)
+          if (newton &&
+              clusters.slotCluster(chunk.firstSlot + (how & ~ClusterPairs::kFirstOfSlot)) != j)
             FAIL("tile " << t << " of cluster " << c << " exports to another cluster's slot");
         }
         for (std::uint32_t a = clusters.clusterStart(c); a < clusters.clusterStart(c + 1); ++a) {
@@ -116,14 +117,18 @@ TEST_CASE("cluster pairs give every owned particle each neighbour's share exactl
           // Every export slot: its chunk's, set by exactly one tile (the first), and added by the
           // chunk that holds its cluster, once.
           std::vector<int> firsts(clusters.exportSlots(), 0), imported(clusters.exportSlots(), 0);
-          for (const ClusterPairs::Chunk& chunk : clusters.chunks()) {
+          const auto& chunks = clusters.chunks();
+          for (size_t k = 0; k < chunks.size(); ++k) {
+            const ClusterPairs::Chunk& chunk = chunks[k];
+            // The chunk's slots end where the next chunk's begin.
+            const size_t endSlot =
+                k + 1 < chunks.size() ? chunks[k + 1].firstSlot : clusters.exportSlots();
             for (std::uint32_t c = chunk.firstCluster; c < chunk.endCluster; ++c) {
               for (std::uint32_t t = clusters.newtonEnd(c); t < clusters.tileEnd(c); ++t) {
                 const std::uint32_t how = chunk.exportSlot[t];
                 if (how == ClusterPairs::kOwnShare || how == ClusterPairs::kFromOtherSide) continue;
-                const std::uint32_t slot = how & ~ClusterPairs::kFirstOfSlot;
-                CHECK(slot >= chunk.firstSlot);
-                CHECK(slot < chunk.endSlot);
+                const std::uint32_t slot = chunk.firstSlot + (how & ~ClusterPairs::kFirstOfSlot);
+                CHECK(slot < endSlot);
                 if (how & ClusterPairs::kFirstOfSlot) ++firsts[slot];
               }
             }
