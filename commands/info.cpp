@@ -176,7 +176,9 @@ Without a topic it prints these five. Under the pair style, "pair loop" names th
 would take: kernel, dimension, over cluster pairs (without the pairs of types that
 pair_coeff leaves out), and whether the scene's terms have a compiled loop of their own or
 take the slower generic one. "one particle mass" says that every particle has the same mass,
-so that the compiled loop leaves the masses out of its sums, which makes it faster.
+so that the compiled loop leaves the masses out of its sums, which makes it faster. Some
+combinations are compiled for one particle mass only: a scene of several masses with them
+takes the generic loop, and the line says "compiled for one particle mass only".
 
 "memory" (only when asked for) gives the bytes a particle of each field of the particle
 store (the capacity its array holds over the owned particles), of the positions the

@@ -54,7 +54,8 @@ void pairForces(Particles& P, const NeighborList* list, const NeighborRanges* ra
   const unsigned terms = PairTermTypes::active(source);
   // Runs take the cluster pairs; the index list, which only tests and checks take, has the
   // generic loop alone, which halves the loops the build compiles.
-  const bool generic = path == PairLoopPath::Generic || !ranges || !isCompiled(pair.kernel, terms);
+  const bool generic =
+      path == PairLoopPath::Generic || !ranges || !isCompiled(pair.kernel, terms, config.oneMass);
   LoopData data{arrays, list, ranges, P, Reactions{}, nullptr, terms, source};
   // The generic loop, and the virial's pass with its terms, read every array (R = 0 where
   // tensCorr is off).
@@ -137,10 +138,14 @@ std::string describePairLoop(const PairSphParams& pair, const PhysicsConfig& con
   const bool pressure = terms & PairTermTypes::bit<PressureTerm>();
   if (names.empty()) names = pressure ? "pressure only" : "nothing";
   if (!pressure) names += " (no pressure force)";
-  const bool compiled = isCompiled(pair.kernel, terms);
+  const bool compiled = isCompiled(pair.kernel, terms, config.oneMass);
+  // Listed, but compiled for one particle mass only, where the scene has several.
+  const bool oneMassOnly = !compiled && isCompiled(pair.kernel, terms, true);
   return fmt::format("{} {}D over cluster pairs, {} {}{}", kernelName(pair.kernel), dimension,
-                     compiled ? "compiled for" : "generic loop (not compiled) for", names,
-                     compiled && config.oneMass ? ", one particle mass" : "");
+                     compiled      ? "compiled for"
+                     : oneMassOnly ? "generic loop (compiled for one particle mass only) for"
+                                   : "generic loop (not compiled) for",
+                     names, compiled && config.oneMass ? ", one particle mass" : "");
 }
 
 bool pairLoopWritesEnergy(const PairSphParams& pair, const PhysicsConfig& config, int dimension) {

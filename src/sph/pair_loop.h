@@ -19,16 +19,21 @@ namespace sph::pair_loop {
 // them nothing: those of the examples, the validation cases, the bench and the tests. Any other
 // combination runs the generic loop, which evaluates every term (a term that is off gets
 // neutral parameters and adds exact zeros) and stores only what the scene's terms produce. A new
-// combination that matters for speed is one more entry here. Each entry is compiled twice
-// over cluster pairs: for particles of different masses, and for one mass (PairTerms::OneMass).
-// Each is compiled for one family of kernels: LAMMPS's styles always take Lucy's kernel and
+// combination that matters for speed is one more entry here.
+// Each entry is compiled for one family of kernels: LAMMPS's styles always take Lucy's kernel and
 // only they have their terms, while sph's own terms run with sph's kernels. Compiling every
 // combination for every kernel would add a third to the build for loops no scene takes; Lucy
 // with sph's terms (`pair_style sph lucy ...`) takes the generic loop, as `info` says.
+// Each entry is compiled for particles of one mass (PairTerms::OneMass: what a lattice of one
+// fluid gives) and, where its scenes need it, for particles of several masses: tanks started
+// with the hydrostatic density at one spacing, shock tubes, LAMMPS's styles. Both forms of every
+// entry would compile half as many loops again for scenes that do not exist.
 enum class KernelFamily { Sph, Lammps };
+enum class MassForms { One, OneAndSeveral };
 struct CompiledCombination {
   unsigned terms;
   KernelFamily kernels;
+  MassForms masses = MassForms::One;
 };
 inline constexpr CompiledCombination kCompiledTerms[] = {
     // pressure only
@@ -42,7 +47,8 @@ inline constexpr CompiledCombination kCompiledTerms[] = {
     // the bench without optional terms
     {termBits<PressureTerm, ContinuityTerm>, KernelFamily::Sph},
     // dam breaks, tanks, drops
-    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>, KernelFamily::Sph},
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm>, KernelFamily::Sph,
+     MassForms::OneAndSeveral},
     // the bench's terms sweep
     {termBits<PressureTerm, ArtificialViscosityTerm, TensileCorrectionTerm, ContinuityTerm>,
      KernelFamily::Sph},
@@ -53,31 +59,32 @@ inline constexpr CompiledCombination kCompiledTerms[] = {
      KernelFamily::Sph},
     // δ-SPH dam breaks
     {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
-     KernelFamily::Sph},
+     KernelFamily::Sph, MassForms::OneAndSeveral},
     // δ-SPH with the hydrostatic correction: tanks and dam breaks
     {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm,
               HydrostaticDiffusionTerm>,
-     KernelFamily::Sph},
+     KernelFamily::Sph, MassForms::OneAndSeveral},
     // the same with the kernel gradient correction: the hydrostatic tank at h = 1.3 dx
     {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, DensityDiffusionTerm,
               HydrostaticDiffusionTerm, GradientCorrectionTerm>,
-     KernelFamily::Sph},
+     KernelFamily::Sph, MassForms::OneAndSeveral},
     // δ-SPH Taylor–Green
     {termBits<PressureTerm, LaminarViscosityTerm, ContinuityTerm, DensityDiffusionTerm>,
      KernelFamily::Sph},
     // shocks (summation density)
-    {termBits<PressureTerm, ArtificialViscosityTerm, EnergyTerm>, KernelFamily::Sph},
+    {termBits<PressureTerm, ArtificialViscosityTerm, EnergyTerm>, KernelFamily::Sph,
+     MassForms::OneAndSeveral},
     // shocks (continuity)
-    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
-     KernelFamily::Sph},
+    {termBits<PressureTerm, ArtificialViscosityTerm, ContinuityTerm, EnergyTerm>, KernelFamily::Sph,
+     MassForms::OneAndSeveral},
     // heat conduction in a fixed body (LAMMPS's sph/heatconduction: no force)
-    {termBits<HeatConductionTerm>, KernelFamily::Lammps},
+    {termBits<HeatConductionTerm>, KernelFamily::Lammps, MassForms::OneAndSeveral},
     // LAMMPS's sph/idealgas
     {termBits<PressureTerm, LocalArtificialViscosityTerm, ContinuityTerm, EnergyTerm>,
-     KernelFamily::Lammps},
+     KernelFamily::Lammps, MassForms::OneAndSeveral},
     // LAMMPS's sph/taitwater and sph/taitwater/morris
     {termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>,
-     KernelFamily::Lammps},
+     KernelFamily::Lammps, MassForms::OneAndSeveral},
 };
 // The generic loop's template argument, apart from every combination: all terms compiled in,
 // each on or off at run time.
@@ -92,11 +99,15 @@ inline constexpr KernelFamily kFamily = KernelFamily::Sph;
 template <int Dim>
 inline constexpr KernelFamily kFamily<LucyKernel<Dim>> = KernelFamily::Lammps;
 
-// Whether `terms` has a loop of its own for `kernel` over cluster pairs (otherwise, and always
-// over the index list, the generic loop runs).
-constexpr bool isCompiled(KernelKind kernel, unsigned terms) {
+// Whether `terms` has a loop of its own for `kernel` over cluster pairs, for particles of one
+// mass (`oneMass`) or of several (otherwise, and always over the index list, the generic loop
+// runs).
+constexpr bool isCompiled(KernelKind kernel, unsigned terms, bool oneMass) {
   for (const CompiledCombination& listed : kCompiledTerms) {
-    if (listed.terms == terms && listed.kernels == familyOf(kernel)) return true;
+    if (listed.terms == terms && listed.kernels == familyOf(kernel) &&
+        (oneMass || listed.masses == MassForms::OneAndSeveral)) {
+      return true;
+    }
   }
   return false;
 }

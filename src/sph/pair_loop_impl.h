@@ -592,9 +592,13 @@ constexpr LoopFunction loopOf(unsigned terms, bool oneMass) {
     (
         [&] {
           if constexpr (kCompiledTerms[I].kernels == kFamily<Kernel>) {
-            if (terms == kCompiledTerms[I].terms) {
-              found = oneMass ? one.template operator()<kCompiledTerms[I].terms, true>()
-                              : one.template operator()<kCompiledTerms[I].terms, false>();
+            constexpr CompiledCombination listed = kCompiledTerms[I];
+            if (terms == listed.terms) {
+              if (oneMass) {
+                found = one.template operator()<listed.terms, true>();
+              } else if constexpr (listed.masses == MassForms::OneAndSeveral) {
+                found = one.template operator()<listed.terms, false>();
+              }
             }
           }
         }(),

@@ -118,7 +118,7 @@ std::vector<unsigned> combinations() {
     for (KernelKind kernel :
          {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
           KernelKind::CubicSpline, KernelKind::Lucy}) {
-      REQUIRE(!isCompiled(kernel, terms));
+      REQUIRE(!isCompiled(kernel, terms, true));
     }
     all.push_back(terms);
   }
@@ -301,8 +301,8 @@ TEST_CASE("the kernel gradient correction's loops give the corrected pair formul
   const unsigned energy = kArtVisc | kContinuity | kEnergy | kCorrection;
   for (KernelKind kernel : {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
                             KernelKind::CubicSpline}) {
-    CHECK(isCompiled(kernel, tank | termBits<PressureTerm>));
-    CHECK_FALSE(isCompiled(kernel, energy | termBits<PressureTerm>));
+    CHECK(isCompiled(kernel, tank | termBits<PressureTerm>, false));
+    CHECK_FALSE(isCompiled(kernel, energy | termBits<PressureTerm>, true));
   }
   for (int dimension : {2, 3}) {
     Particles patch = test::randomPatch(dimension, dimension == 2 ? 16 : 7, kH / 1.3, 9);
@@ -359,11 +359,15 @@ TEST_CASE("a listed combination is compiled for its family of kernels only", "[p
       termBits<PressureTerm, LammpsLaminarViscosityTerm, ContinuityTerm, EnergyTerm>;
   for (KernelKind kernel : {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
                             KernelKind::CubicSpline}) {
-    CHECK(isCompiled(kernel, damBreak));
-    CHECK_FALSE(isCompiled(kernel, taitwater));
+    for (bool oneMass : {false, true}) {
+      CHECK(isCompiled(kernel, damBreak, oneMass));
+      CHECK_FALSE(isCompiled(kernel, taitwater, oneMass));
+    }
   }
-  CHECK(isCompiled(KernelKind::Lucy, taitwater));
-  CHECK_FALSE(isCompiled(KernelKind::Lucy, damBreak));
+  for (bool oneMass : {false, true}) {
+    CHECK(isCompiled(KernelKind::Lucy, taitwater, oneMass));
+    CHECK_FALSE(isCompiled(KernelKind::Lucy, damBreak, oneMass));
+  }
   // The run header says which loop a scene takes.
   PairSphParams pair;
   PhysicsConfig config;
@@ -380,4 +384,36 @@ TEST_CASE("a listed combination is compiled for its family of kernels only", "[p
   pair.kernel = KernelKind::Lucy;
   CHECK(describePairLoop(pair, config, 2) ==
         "lucy 2D over cluster pairs, generic loop (not compiled) for artVisc + continuity");
+  // A combination listed for one mass only takes the generic loop where masses differ.
+  configure(kLaminar | kContinuity, KernelKind::CubicSpline, pair, config);
+  config.oneMass = false;
+  CHECK(describePairLoop(pair, config, 2) ==
+        "cubicspline 2D over cluster pairs, generic loop (compiled for one particle mass only) "
+        "for laminarVisc + continuity");
+}
+
+TEST_CASE("each listed combination has the loops of the mass forms it lists, and only those",
+          "[physics][pair]") {
+  const auto forms = [](KernelKind kernel, int dimension, unsigned terms, bool oneMass) {
+    return withKernel(kernel, dimension, kH, [&](const auto& k) {
+      using Kernel = std::decay_t<decltype(k)>;
+      return selectLoop<Kernel>(Traversal::Clusters, terms, oneMass) !=
+             selectLoop<Kernel>(Traversal::Clusters, kGeneric, false);
+    });
+  };
+  for (int dimension : {2, 3}) {
+    for (KernelKind kernel :
+         {KernelKind::Wendland, KernelKind::WendlandC4, KernelKind::QuinticSpline,
+          KernelKind::CubicSpline, KernelKind::Lucy}) {
+      for (const CompiledCombination& listed : kCompiledTerms) {
+        INFO(dimension << "D, kernel " << kernelName(kernel) << ", terms " << listed.terms);
+        const bool family = listed.kernels == familyOf(kernel);
+        CHECK(forms(kernel, dimension, listed.terms, true) == family);
+        CHECK(isCompiled(kernel, listed.terms, true) == family);
+        const bool several = family && listed.masses == MassForms::OneAndSeveral;
+        CHECK(forms(kernel, dimension, listed.terms, false) == several);
+        CHECK(isCompiled(kernel, listed.terms, false) == several);
+      }
+    }
+  }
 }

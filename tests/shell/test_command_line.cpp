@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "app/registry.h"
-#include "core/version.h"
 #include "core/communicator.h"
+#include "core/version.h"
 #include "shell/interpreter.h"
 #include "shell/run_binary.h"
 
@@ -353,7 +353,8 @@ TEST_CASE("cli: numbers are parsed strictly", "[cli]") {
     CHECK(r.status == 0);
     CHECK(r.out ==
           "pair style: sph, kernel wendland, h = 0.001 m (support 0.002 m)\n"
-          "  pair loop: wendland 3D over cluster pairs, compiled for pressure only\n");
+          "  pair loop: wendland 3D over cluster pairs, compiled for pressure only, one particle "
+          "mass\n");
   }
   SECTION("every optional term is listed with its values") {
     RUN_SPH(r, Args{},
