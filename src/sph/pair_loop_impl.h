@@ -51,6 +51,12 @@ class PairTerms {
   // share its sum (then m_b stays).
   static constexpr bool massFreeDensity = OneMass && !byVolume;
   static constexpr int kTile = ClusterPairs::kClusterSize;
+  // The j windows of the tile this many tiles ahead are prefetched, in 2D, where the arrays the
+  // tiles read outgrow the caches (kPrefetchBytes): there the hardware's prefetchers, which
+  // follow the few streams of sorted columns, leave the tiles waiting on their j loads. In 3D
+  // a tile's work hides the loads, and the prefetches only cost instructions.
+  static constexpr std::uint32_t kAhead = 8;
+  static constexpr std::int64_t kPrefetchBytes = std::int64_t{8} << 20;
   // An export slot holds only the fields this loop sums, one after the other.
   static constexpr int slotFields = (momentum ? Dim : 0) + (density ? 1 : 0) + (energy ? 1 : 0);
   static Reactions slotReactions(double* exports, std::uint32_t slot) {
@@ -86,7 +92,16 @@ class PairTerms {
         volume(volumes ? d.A.view.volume : nullptr),
         e(internalEnergy ? d.A.view.e : nullptr),
         L_(correctionArrays(d)),
-        terms_(evaluators(d, std::make_index_sequence<PairTermTypes::kCount>{})) {}
+        terms_(evaluators(d, std::make_index_sequence<PairTermTypes::kCount>{})) {
+    if constexpr (Dim == 2) {
+      for (const double* field :
+           {x0, x1, v0, v1, rho, OneMass ? nullptr : mass, pr, R, c, volume, e}) {
+        if (field) prefetched_[prefetchedFields_++] = field;
+      }
+      const std::int64_t bytes = d.A.view.entries * prefetchedFields_ * std::int64_t{8};
+      if (bytes < kPrefetchBytes) prefetchedFields_ = 0;
+    }
+  }
 
   // ½ L_a, and the arrays of ½ L, only where the loop reads the correction (empty members
   // otherwise, so that the loops without it hold and copy no more than before).
@@ -327,7 +342,16 @@ class PairTerms {
     // One call of each tile form, so that both are inlined: the chunk's own tiles and those
     // exported to later chunks take the Newton form.
     const std::uint32_t newtonEnd = pairs.newtonEnd(c);
-    for (std::uint32_t t = pairs.tileBegin(c); t < pairs.tileEnd(c); ++t) {
+    const std::uint32_t tileEnd = pairs.tileEnd(c);
+    for (std::uint32_t t = pairs.tileBegin(c); t < tileEnd; ++t) {
+      if (prefetchedFields_ > 0 && t + kAhead < chunk.tiles.size()) {
+        const std::int64_t ahead = pairs.window(chunk.tiles[t + kAhead], entries).first;
+        // A window of kTile entries spans two cache lines unless it is aligned.
+        for (int k = 0; k < prefetchedFields_; ++k) {
+          __builtin_prefetch(prefetched_[k] + ahead);
+          __builtin_prefetch(prefetched_[k] + ahead + kTile - 1);
+        }
+      }
       const bool own = t < newtonEnd;
       const std::uint32_t how = own ? ClusterPairs::kOwnShare : chunk.exportSlot[t];
       if (how == ClusterPairs::kFromOtherSide) continue;
@@ -448,6 +472,9 @@ class PairTerms {
   const double *x0, *x1, *x2, *v0, *v1, *v2, *rho, *mass, *pr, *R, *c, *volume, *e;
   [[no_unique_address]] CorrectionView L_;  // ½ L (PairArrays::halfL)
   Evaluators terms_;
+  // The j arrays the tiles read, where they are prefetched (none: not prefetched).
+  const double* prefetched_[11] = {};
+  int prefetchedFields_ = 0;
 };
 
 // firstprivate(terms): a shared object is read through a pointer in the outlined parallel
