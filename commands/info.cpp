@@ -4,6 +4,7 @@
 #include "app/session.h"
 #include "commands/commands.h"
 #include "core/communicator.h"
+#include "core/large_pages.h"
 #include "core/memory_budget.h"
 #include "run/one_mass.h"
 #include "run/pair_style_fixes.h"
@@ -105,6 +106,12 @@ std::string memoryText(const System& s) {
     out += fmt::format("  peak resident set of the process {} ({} a particle)\n", bytesText(*peak),
                        perParticle(*peak, n));
   }
+  if (const auto huge = hugePageResidentBytes()) {
+    const std::string mode = transparentHugePageMode();
+    out += fmt::format("  in 2 MiB pages now: {} (transparent huge pages: {}; large arrays {})\n",
+                       bytesText(*huge), mode.empty() ? "unknown" : mode,
+                       largePagesAdvised() ? "asked for them" : "not marked in this build");
+  }
   return out;
 }
 
@@ -184,7 +191,9 @@ takes the generic loop, and the line says "compiled for one particle mass only".
 store (the capacity its array holds over the owned particles), of the positions the
 neighbour check compares with, of what the last run kept besides (its rollback copy, its
 neighbour structures and the pair loop's arrays, at the run's end) and the process's peak
-resident set. On several MPI ranks, rank 0's.
+resident set, and how much of the resident set is in 2 MiB pages (transparent huge pages,
+which sph asks for its large arrays: set /sys/kernel/mm/transparent_hugepage/enabled to
+"madvise" or "always" for them). On several MPI ranks, rank 0's.
 
 LAMMPS's info takes other categories (computes, dumps, groups, regions,
 communication, ...); sph takes these six and refuses the others with an error.

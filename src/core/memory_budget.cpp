@@ -62,6 +62,10 @@ std::optional<double> peakResidentBytes() {
   return procKilobytes("/proc/self/status", "VmHWM:");
 }
 
+std::optional<double> hugePageResidentBytes() {
+  return procKilobytes("/proc/self/smaps_rollup", "AnonHugePages:");
+}
+
 std::string bytesText(double bytes) {
   if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes / 1e9);
   if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes / 1e6);

@@ -26,6 +26,10 @@ std::optional<std::string> memoryRefusal(double bytes, const std::string& what);
 // where that cannot be read.
 std::optional<double> peakResidentBytes();
 
+// How much of the resident set is in transparent huge pages (AnonHugePages of
+// /proc/self/smaps_rollup), or nullopt where that cannot be read.
+std::optional<double> hugePageResidentBytes();
+
 // "1.5 GB", "820 MB": bytes for people (powers of 1000, as free -h --si).
 std::string bytesText(double bytes);
 

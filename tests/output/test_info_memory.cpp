@@ -37,6 +37,10 @@ TEST_CASE("info memory gives each field's bytes a particle and what the last run
                                             "[1-9][0-9]*\n")));
   CHECK(after.find("positions at the last neighbour build 16\n") != std::string::npos);
   CHECK(after.find("peak resident set of the process") != std::string::npos);
+  CHECK(std::regex_search(after,
+                          std::regex("  in 2 MiB pages now: [0-9]+ [kMG]B \\(transparent "
+                                     "huge pages: (always|madvise|never|unknown); large "
+                                     "arrays (asked for them|not marked in this build)\\)\n")));
 }
 
 TEST_CASE("the memory report names every field of the particle store", "[output][info]") {
