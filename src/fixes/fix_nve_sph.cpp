@@ -1,5 +1,7 @@
 #include "fixes/fix_nve_sph.h"
 
+#include <algorithm>
+
 #include "state/run_context.h"
 
 namespace sph {
@@ -10,6 +12,19 @@ namespace {
 // omp simd: the arrays are distinct, so no iteration depends on another. firstprivate pointer
 // arrays: read from the shared ones, they are loaded again after every store (which might
 // have changed them), and under the select's mask, which does not vectorise.
+
+// Both passes go by blocks of kBlock particles and skip a block without a member of the group:
+// the rebuild sorts the particles by place, so a wall's particles lie in a few runs, and the
+// walls' pass (nve/sph/stationary) would otherwise read and write every fluid particle too.
+constexpr std::int64_t kBlock = 64;
+
+// Whether particles [i0, i1) hold a member of the group.
+bool anyMember(const std::uint32_t* mask, std::uint32_t bit, std::int64_t i0, std::int64_t i1) {
+  std::uint32_t any = 0;
+#pragma omp simd reduction(| : any)
+  for (std::int64_t i = i0; i < i1; ++i) any |= mask[i];
+  return (any & bit) != 0;
+}
 
 // The first half of the step for the group's particles, in one pass over them: the kick-drift
 // of the moving ones (per component: a 2D scene does no z work), and the half and full steps
@@ -23,29 +38,34 @@ void initialStep(Particles& P, double dt, double predict, std::uint32_t bit) {
   const std::uint32_t* mask = P.groupMask.data();
   double *rho = P.rho.data(), *rhoHalf = P.rhoHalf.data(), *e = P.e.data(), *eHalf = P.eHalf.data();
   const double *drho = P.drho.data(), *de = P.de.data();
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for simd schedule(static) firstprivate(x, v, f, vHalf)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const bool member = (mask[i] & bit) != 0;
-    if constexpr (Move) {
-      for (int d = 0; d < Dim; ++d) {
-        const double xOld = x[d][i], vOld = v[d][i], halfOld = vHalf[d][i];
-        const double a = f[d][i] / mass[i];
-        const double half = vOld + 0.5 * dt * a;
-        vHalf[d][i] = member ? half : halfOld;
-        x[d][i] = member ? xOld + dt * half : xOld;
-        v[d][i] = member ? vOld + dt * a : vOld;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned()), blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) firstprivate(x, v, f, vHalf)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::int64_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
+    if (!anyMember(mask, bit, i0, i1)) continue;
+#pragma omp simd
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const bool member = (mask[i] & bit) != 0;
+      if constexpr (Move) {
+        for (int d = 0; d < Dim; ++d) {
+          const double xOld = x[d][i], vOld = v[d][i], halfOld = vHalf[d][i];
+          const double a = f[d][i] / mass[i];
+          const double half = vOld + 0.5 * dt * a;
+          vHalf[d][i] = member ? half : halfOld;
+          x[d][i] = member ? xOld + dt * half : xOld;
+          v[d][i] = member ? vOld + dt * a : vOld;
+        }
       }
-    }
-    if constexpr (Continuity) {
-      const double old = rho[i], halfOld = rhoHalf[i];
-      rhoHalf[i] = member ? old + 0.5 * dt * drho[i] : halfOld;
-      rho[i] = member ? old + predict * drho[i] : old;
-    }
-    if constexpr (Energy) {
-      const double old = e[i], halfOld = eHalf[i];
-      eHalf[i] = member ? old + 0.5 * dt * de[i] : halfOld;
-      e[i] = member ? old + predict * de[i] : old;
+      if constexpr (Continuity) {
+        const double old = rho[i], halfOld = rhoHalf[i];
+        rhoHalf[i] = member ? old + 0.5 * dt * drho[i] : halfOld;
+        rho[i] = member ? old + predict * drho[i] : old;
+      }
+      if constexpr (Energy) {
+        const double old = e[i], halfOld = eHalf[i];
+        eHalf[i] = member ? old + 0.5 * dt * de[i] : halfOld;
+        e[i] = member ? old + predict * de[i] : old;
+      }
     }
   }
 }
@@ -59,23 +79,28 @@ void finalStep(Particles& P, double dt, std::uint32_t bit) {
   double *rho = P.rho.data(), *e = P.e.data();
   const double *rhoHalf = P.rhoHalf.data(), *eHalf = P.eHalf.data(), *drho = P.drho.data(),
                *de = P.de.data();
-  const std::int64_t n = static_cast<std::int64_t>(P.owned());
-#pragma omp parallel for simd schedule(static) firstprivate(v, f, vHalf)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const bool member = (mask[i] & bit) != 0;
-    if constexpr (Move) {
-      for (int d = 0; d < Dim; ++d) {
-        const double kicked = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i], old = v[d][i];
-        v[d][i] = member ? kicked : old;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned()), blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) firstprivate(v, f, vHalf)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::int64_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
+    if (!anyMember(mask, bit, i0, i1)) continue;
+#pragma omp simd
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const bool member = (mask[i] & bit) != 0;
+      if constexpr (Move) {
+        for (int d = 0; d < Dim; ++d) {
+          const double kicked = vHalf[d][i] + 0.5 * dt * f[d][i] / mass[i], old = v[d][i];
+          v[d][i] = member ? kicked : old;
+        }
       }
-    }
-    if constexpr (Continuity) {
-      const double updated = rhoHalf[i] + 0.5 * dt * drho[i], old = rho[i];
-      rho[i] = member ? updated : old;
-    }
-    if constexpr (Energy) {
-      const double updated = eHalf[i] + 0.5 * dt * de[i], old = e[i];
-      e[i] = member ? updated : old;
+      if constexpr (Continuity) {
+        const double updated = rhoHalf[i] + 0.5 * dt * drho[i], old = rho[i];
+        rho[i] = member ? updated : old;
+      }
+      if constexpr (Energy) {
+        const double updated = eHalf[i] + 0.5 * dt * de[i], old = e[i];
+        e[i] = member ? updated : old;
+      }
     }
   }
 }
