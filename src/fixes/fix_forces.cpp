@@ -30,12 +30,15 @@ void FixGravity::postForce(RunContext& context) {
   const int dimension = P.dimension();
   // Per component and by a select, so that the loop vectorises (a branch per particle, or a
   // Vec3 through the field's accessor, keeps it scalar); one parallel region for all of them.
+  // A component of g that is 0 (x, and z in 3D, of the usual vertical gravity) adds nothing
+  // and is not passed over.
 #pragma omp parallel
   {
     const IndexShare share = threadShare(n);
     for (int d = 0; d < dimension; ++d) {
       double* fd = f[d];
       const double g = g_[d];
+      if (g == 0.0) continue;
 #pragma omp simd
       for (std::int64_t i = share.begin; i < share.end; ++i) {
         fd[i] = (mask[i] & bit) != 0 ? fd[i] + mass[i] * g : fd[i];
