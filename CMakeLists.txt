@@ -73,10 +73,13 @@ option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SPH_SANITIZE_PAIR_LOOP "Instrument the pair loop too in sanitizer builds" ON)
 # -O1 (after the build type's -O3) and -g1 (line tables, enough for the reports' stack traces)
 # compile in about 0.55 of the time of -O3 -g; the pair loop keeps -O3.
+# Position-dependent executables (-no-pie): an instrumented test binary holds three million
+# relative relocations, which the loader applied at each of the suite's few hundred process
+# starts (0.46 s each, 0.20 s without them).
 if(SPH_SANITIZE OR SPH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1 -g1)
-  add_link_options(-fsanitize=address,undefined)
+                      -fno-omit-frame-pointer -O1 -g1 -fno-pie)
+  add_link_options(-fsanitize=address,undefined -no-pie)
   list(APPEND SPH_PAIR_LOOP_OPTIONS -O3)
   if(NOT SPH_SANITIZE_PAIR_LOOP)
     list(APPEND SPH_PAIR_LOOP_OPTIONS -fno-sanitize=all)
