@@ -138,6 +138,12 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
       const auto [y, z] = grid.columnCell(columnOf[c]);
       const int b0 = grid.cellOf(box.lo[0] - cutoff, 0), b1 = grid.cellOf(box.hi[0] + cutoff, 0);
       const std::uint32_t iLength = clusterStart_[c + 1] - clusterStart_[c];
+      // The i-cluster's positions, gathered once for all its candidate j-clusters.
+      double points[3][kClusterSize] = {};
+      for (std::uint32_t i = 0; i < iLength; ++i) {
+        const Vec3& x = P.x[order[clusterStart_[c] + i]];
+        for (int d = 0; d < dimension; ++d) points[d][i] = x[d];
+      }
       tileBegin_[c] = static_cast<std::uint32_t>(chunk.tiles.size());
       others.clear(), othersReach.clear(), othersExport.clear();
       for (int dz = -zReach; dz <= zReach; ++dz) {
@@ -177,11 +183,17 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             // shares, which Newton's third law gives them.
             if (!hasOwned[c] && (!sameChunk || !hasOwned[j])) continue;
             if (sameChunk && (j < c || (j == c && iLength < 2))) continue;
+            // Which of the i particles come within the cutoff of j's box: gap2 of a point.
+            const Bounds& other = bounds[j];
             unsigned reach = 0;
             for (std::uint32_t i = 0; i < iLength; ++i) {
-              const Vec3& x = P.x[order[clusterStart_[c] + i]];
-              const Bounds point{{x[0], x[1], x[2]}, {x[0], x[1], x[2]}};
-              if (gap2(point, bounds[j], dimension) < cut2) reach |= 1u << i;
+              double sum = 0.0;
+              for (int d = 0; d < dimension; ++d) {
+                const double g =
+                    std::max({0.0, other.lo[d] - points[d][i], points[d][i] - other.hi[d]});
+                sum += g * g;
+              }
+              reach |= static_cast<unsigned>(sum < cut2) << i;
             }
             if (reach == 0) continue;
             (sameChunk ? chunk.tiles : others).push_back(j);
