@@ -18,12 +18,20 @@ namespace {
 // walls' pass (nve/sph/stationary) would otherwise read and write every fluid particle too.
 constexpr std::int64_t kBlock = 64;
 
-// Whether particles [i0, i1) hold a member of the group.
-bool anyMember(const std::uint32_t* mask, std::uint32_t bit, std::int64_t i0, std::int64_t i1) {
+std::int64_t blockCount(std::int64_t n) {
+  return (n + kBlock - 1) / kBlock;
+}
+
+// The particles [begin, end) of block b of n, or none where it holds no member of the group.
+struct Block {
+  std::int64_t begin, end;
+};
+Block memberBlock(const std::uint32_t* mask, std::uint32_t bit, std::int64_t b, std::int64_t n) {
+  const std::int64_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
   std::uint32_t any = 0;
 #pragma omp simd reduction(| : any)
   for (std::int64_t i = i0; i < i1; ++i) any |= mask[i];
-  return (any & bit) != 0;
+  return (any & bit) != 0 ? Block{i0, i1} : Block{i0, i0};
 }
 
 // The first half of the step for the group's particles, in one pass over them: the kick-drift
@@ -38,13 +46,12 @@ void initialStep(Particles& P, double dt, double predict, std::uint32_t bit) {
   const std::uint32_t* mask = P.groupMask.data();
   double *rho = P.rho.data(), *rhoHalf = P.rhoHalf.data(), *e = P.e.data(), *eHalf = P.eHalf.data();
   const double *drho = P.drho.data(), *de = P.de.data();
-  const std::int64_t n = static_cast<std::int64_t>(P.owned()), blocks = (n + kBlock - 1) / kBlock;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static) firstprivate(x, v, f, vHalf)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::int64_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
-    if (!anyMember(mask, bit, i0, i1)) continue;
+  for (std::int64_t b = 0; b < blockCount(n); ++b) {
+    const Block block = memberBlock(mask, bit, b, n);
 #pragma omp simd
-    for (std::int64_t i = i0; i < i1; ++i) {
+    for (std::int64_t i = block.begin; i < block.end; ++i) {
       const bool member = (mask[i] & bit) != 0;
       if constexpr (Move) {
         for (int d = 0; d < Dim; ++d) {
@@ -79,13 +86,12 @@ void finalStep(Particles& P, double dt, std::uint32_t bit) {
   double *rho = P.rho.data(), *e = P.e.data();
   const double *rhoHalf = P.rhoHalf.data(), *eHalf = P.eHalf.data(), *drho = P.drho.data(),
                *de = P.de.data();
-  const std::int64_t n = static_cast<std::int64_t>(P.owned()), blocks = (n + kBlock - 1) / kBlock;
+  const std::int64_t n = static_cast<std::int64_t>(P.owned());
 #pragma omp parallel for schedule(static) firstprivate(v, f, vHalf)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::int64_t i0 = b * kBlock, i1 = std::min(n, i0 + kBlock);
-    if (!anyMember(mask, bit, i0, i1)) continue;
+  for (std::int64_t b = 0; b < blockCount(n); ++b) {
+    const Block block = memberBlock(mask, bit, b, n);
 #pragma omp simd
-    for (std::int64_t i = i0; i < i1; ++i) {
+    for (std::int64_t i = block.begin; i < block.end; ++i) {
       const bool member = (mask[i] & bit) != 0;
       if constexpr (Move) {
         for (int d = 0; d < Dim; ++d) {
