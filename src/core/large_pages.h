@@ -8,8 +8,8 @@ namespace sph {
 // are asked of the kernel in 2 MiB pages (transparent huge pages): a pass over a million
 // particles touches thousands of 4 KiB pages per array, and their address translations miss
 // the TLB. Linux gives such pages to memory marked with madvise(MADV_HUGEPAGE) where
-// /sys/kernel/mm/transparent_hugepage/enabled is "madvise" (the default of many distributions)
-// and to all memory where it is "always"; "never" gives none.
+// /sys/kernel/mm/transparent_hugepage/enabled is "madvise", and to all memory where it is
+// "always"; "never" gives none.
 //
 // The program's operator new marks the whole 2 MiB extents of every allocation of at least
 // kLargeAllocation bytes (large_pages.cpp): the particle fields from about half a million

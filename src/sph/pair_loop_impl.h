@@ -94,8 +94,10 @@ class PairTerms {
         L_(correctionArrays(d)),
         terms_(evaluators(d, std::make_index_sequence<PairTermTypes::kCount>{})) {
     if constexpr (Dim == 2) {
-      for (const double* field :
-           {x0, x1, v0, v1, rho, OneMass ? nullptr : mass, pr, R, c, volume, e}) {
+      const double* const read[] = {x0, x1, v0, v1,     rho, OneMass ? nullptr : mass,
+                                    pr, R,  c,  volume, e};
+      static_assert(std::size(read) <= kPrefetchedMax);
+      for (const double* field : read) {
         if (field) prefetched_[prefetchedFields_++] = field;
       }
       const std::int64_t bytes = d.A.view.entries * prefetchedFields_ * std::int64_t{8};
@@ -473,7 +475,8 @@ class PairTerms {
   [[no_unique_address]] CorrectionView L_;  // ½ L (PairArrays::halfL)
   Evaluators terms_;
   // The j arrays the tiles read, where they are prefetched (none: not prefetched).
-  const double* prefetched_[11] = {};
+  static constexpr size_t kPrefetchedMax = 11;
+  const double* prefetched_[kPrefetchedMax] = {};
   int prefetchedFields_ = 0;
 };
 
