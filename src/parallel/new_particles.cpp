@@ -7,8 +7,12 @@ void addNewParticles(Particles& P, const std::vector<Vec3>& points, int type, do
   P.clearGhosts();
   std::int64_t id = comm.max(P.maxId());
   if (!comm.parallel()) {
-    P.reserve(P.owned() + points.size());
-    for (const Vec3& x : points) P.addOwned(++id, type, x, mass, 0.0);
+    const size_t first = P.owned();
+    P.reserve(first + points.size());  // exactly: a resize may double the capacity
+    P.appendOwned(points.size());
+    for (size_t k = 0; k < points.size(); ++k) {
+      P.setAppended(first + k, ++id, type, points[k], mass, 0.0);
+    }
     return;
   }
   std::vector<bool> mine(points.size());
@@ -17,10 +21,12 @@ void addNewParticles(Particles& P, const std::vector<Vec3>& points, int type, do
     mine[k] = decomposition.rankOf(points[k], box) == comm.rank();
     count += mine[k];
   }
-  P.reserve(P.owned() + count);
+  size_t next = P.owned();
+  P.reserve(next + count);
+  P.appendOwned(count);
   for (size_t k = 0; k < points.size(); ++k) {
     ++id;
-    if (mine[k]) P.addOwned(id, type, points[k], mass, 0.0);
+    if (mine[k]) P.setAppended(next++, id, type, points[k], mass, 0.0);
   }
 }
 

@@ -69,6 +69,12 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
   if (ghosts() != 0) throw std::logic_error("Particles::addOwned with ghosts present");
   const size_t i = size();
   resizeAll(i + 1);
+  setAppended(i, newId, newType, position, newMass, newRho);
+  return owned_++;
+}
+
+void Particles::setAppended(size_t i, std::int64_t newId, int newType, const Vec3& position,
+                            double newMass, double newRho) {
   id[i] = newId;
   type[i] = newType;
   groupMask[i] = 1u;
@@ -76,7 +82,6 @@ size_t Particles::addOwned(std::int64_t newId, int newType, const Vec3& position
   mass[i] = newMass;
   rho[i] = rhoHalf[i] = newRho;
   cv[i] = 1.0;
-  return owned_++;
 }
 
 void Particles::removeOwned(const std::vector<bool>& remove) {

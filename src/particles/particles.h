@@ -52,6 +52,11 @@ class Particles {
   // Appends an owned particle (only while there are no ghosts); returns its index. Velocity,
   // force, pressure and energy start at zero.
   size_t addOwned(std::int64_t id, int type, const Vec3& position, double mass, double rho);
+  // Gives particle i, appended by appendOwned (every field zero), what addOwned gives a new
+  // particle: many particles at once are appended together and then set, rather than each
+  // resizing every field.
+  void setAppended(size_t i, std::int64_t id, int type, const Vec3& position, double mass,
+                   double rho);
   // Room for n particles in every field, so that adding them one by one does not leave up to
   // twice the memory in capacity and freed copies (create_atoms knows its count up front).
   void reserve(size_t n);
