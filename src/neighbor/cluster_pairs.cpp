@@ -19,19 +19,24 @@ struct Bounds {
   std::array<double, 3> lo, hi;
 };
 
+// The gap along one direction between the intervals [aLo, aHi] and [bLo, bHi] (0 where they
+// overlap): what each of the distances below sums the squares of.
+double gap(double aLo, double aHi, double bLo, double bHi) {
+  return std::max({0.0, bLo - aHi, aLo - bHi});
+}
 // The squared distance between two boxes (0 where they overlap).
 double gap2(const Bounds& a, const Bounds& b, int dimension) {
   double sum = 0.0;
   for (int d = 0; d < dimension; ++d) {
-    const double g = std::max({0.0, b.lo[d] - a.hi[d], a.lo[d] - b.hi[d]});
+    const double g = gap(a.lo[d], a.hi[d], b.lo[d], b.hi[d]);
     sum += g * g;
   }
   return sum;
 }
 // The squared distance in direction d between a box and the cell column c of the grid.
 double columnGap2(const CellGrid& grid, const Bounds& box, int c, int d) {
-  const double lo = grid.cellLo(c, d), hi = lo + grid.cellWidth(d);
-  const double g = std::max({0.0, lo - box.hi[d], box.lo[d] - hi});
+  const double lo = grid.cellLo(c, d);
+  const double g = gap(box.lo[d], box.hi[d], lo, lo + grid.cellWidth(d));
   return g * g;
 }
 }  // namespace
@@ -183,14 +188,13 @@ void ClusterPairs::build(const Particles& P, const CellGrid& grid, int dimension
             // shares, which Newton's third law gives them.
             if (!hasOwned[c] && (!sameChunk || !hasOwned[j])) continue;
             if (sameChunk && (j < c || (j == c && iLength < 2))) continue;
-            // Which of the i particles come within the cutoff of j's box: gap2 of a point.
+            // Which of the i particles come within the cutoff of j's box (gap2 of a point).
             const Bounds& other = bounds[j];
             unsigned reach = 0;
             for (std::uint32_t i = 0; i < iLength; ++i) {
               double sum = 0.0;
               for (int d = 0; d < dimension; ++d) {
-                const double g =
-                    std::max({0.0, other.lo[d] - points[d][i], points[d][i] - other.hi[d]});
+                const double g = gap(points[d][i], points[d][i], other.lo[d], other.hi[d]);
                 sum += g * g;
               }
               reach |= static_cast<unsigned>(sum < cut2) << i;

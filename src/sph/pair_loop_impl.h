@@ -100,7 +100,8 @@ class PairTerms {
       for (const double* field : read) {
         if (field) prefetched_[prefetchedFields_++] = field;
       }
-      const std::int64_t bytes = d.A.view.entries * prefetchedFields_ * std::int64_t{8};
+      const auto bytes =
+          d.A.view.entries * prefetchedFields_ * static_cast<std::int64_t>(sizeof(double));
       if (bytes < kPrefetchBytes) prefetchedFields_ = 0;
     }
   }
